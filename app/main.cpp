@@ -1,0 +1,127 @@
+// The `twolink` command-line tool: subcommands only, no maths.
+//   twolink plan CONFIG.yaml -o DIR    plan and write the plan folder
+//   twolink paper [-o DIR]             the paper's example, N = 61 and 121
+// Exit codes: 0 success, 2 invalid input, 1 anything else.
+#include "atomic_dir.hpp"
+#include "config.hpp"
+#include "paper_example.hpp"
+#include "plan_writer.hpp"
+#include "report.hpp"
+
+#include <twolink/twolink.hpp>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+namespace {
+
+using namespace twolink;
+using app::print_plan_summary;
+using app::print_paper_comparison;
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitInvalidInput = 2;
+
+struct PlanCommand {
+  std::string config;
+  std::string output;
+  std::optional<double> rate;
+  std::optional<int> iterations;
+  bool quiet = false;
+};
+
+int run_plan(const PlanCommand& cmd) {
+  io::Config config = io::load_config_file(cmd.config);
+  if (cmd.rate) config.output.rate = *cmd.rate;
+  if (cmd.iterations) config.plan.speed_fit.iterations = *cmd.iterations;
+  const Plan plan = plan_trajectory(config.plan);
+  const auto samples = sample(plan, config.output.rate);
+  io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
+    io::write_plan_files(dir, plan, samples, config.output.rate);
+  });
+  if (!cmd.quiet) {
+    print_plan_summary(stdout, plan, samples);
+    std::printf("  wrote %s/{summary.json,trajectory.csv,knots.csv,iterations.csv}\n",
+                cmd.output.c_str());
+  }
+  return kExitOk;
+}
+
+int run_paper(const std::string& output) {
+  struct Run {
+    int knots;
+    io::Config config;
+    Plan plan;
+    std::vector<Sample> samples;
+  };
+  std::vector<Run> runs;
+  for (int n : {61, 121}) {
+    io::Config config = io::paper_example_config(n);
+    Plan plan = plan_trajectory(config.plan);
+    auto samples = sample(plan, config.output.rate);
+    runs.push_back({n, std::move(config), std::move(plan), std::move(samples)});
+  }
+  if (!output.empty())
+    io::write_directory_atomically(output, [&](const std::filesystem::path& dir) {
+      for (const auto& r : runs) {
+        const auto sub = dir / ("paper-" + std::to_string(r.knots));
+        std::filesystem::create_directory(sub);
+        io::write_plan_files(sub, r.plan, r.samples, r.config.output.rate);
+      }
+    });
+  for (const auto& r : runs) {
+    std::printf("\n");
+    print_plan_summary(stdout, r.plan, r.samples);
+    print_paper_comparison(stdout, r.knots, r.plan);
+  }
+  std::printf("\nThe path is a reconstruction (the paper shows it only as a figure); see "
+              "README.\n");
+  if (!output.empty()) std::printf("wrote %s/paper-61, %s/paper-121\n", output.c_str(), output.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"twolink: trajectory planning and tip-speed control for two-link planar arms"};
+  app.set_version_flag("--version", std::string("twolink ") + twolink::kVersion);
+  app.require_subcommand(1);
+
+  PlanCommand plan_cmd;
+  auto* plan = app.add_subcommand("plan", "Plan the motion a YAML configuration describes");
+  plan->add_option("config", plan_cmd.config, "Configuration file (YAML)")->required();
+  plan->add_option("-o,--output", plan_cmd.output, "Output folder (replaced when complete)")
+      ->required();
+  plan->add_option("--rate", plan_cmd.rate, "Sampling rate of trajectory.csv [Hz] (overrides output.rate)")
+      ->check(CLI::Range(1e-6, 1e9));
+  plan->add_option("--iterations", plan_cmd.iterations,
+                   "Speed-fit updates (overrides speed_fit.iterations)")
+      ->check(CLI::Range(0, 1000000));
+  plan->add_flag("-q,--quiet", plan_cmd.quiet, "Print nothing on success");
+
+  std::string paper_output;
+  auto* paper = app.add_subcommand("paper", "Run the paper's example (N = 61 and 121, built in)");
+  paper->add_option("-o,--output", paper_output, "Output folder for both plans");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 exits with 100+ on parse errors; users expect 2 (pitfalls.md).
+    return app.exit(e) == 0 ? kExitOk : kExitInvalidInput;
+  }
+  try {
+    if (plan->parsed()) return run_plan(plan_cmd);
+    return run_paper(paper_output);
+  } catch (const twolink::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitInvalidInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitFailure;
+  }
+}

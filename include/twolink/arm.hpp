@@ -1,0 +1,55 @@
+// Arm model: parameters, forward kinematics, Jacobian, inverse kinematics
+// (method.md section 1, paper eqs. 4-7). Frame: vertical y-z plane, shoulder at the
+// origin, gravity along -z; phi1 from +y, phi2 relative to link 1. SI units, radians.
+#pragma once
+
+#include <twolink/types.hpp>
+
+#include <vector>
+
+namespace twolink {
+
+/// Physical parameters. Defaults: the paper's arm.
+struct ArmParams {
+  double l1 = 1.6;   // [m] shoulder-elbow length
+  double l2 = 1.6;   // [m] elbow-tip length
+  double lc1 = 0.8;  // [m] shoulder to link 1 centre of mass
+  double lc2 = 0.8;  // [m] elbow to link 2 centre of mass
+  double m1 = 1.0;   // [kg] link 1
+  double m2 = 1.0;   // [kg] link 2
+  double ma = 1.0;   // [kg] point mass at the elbow
+  double mb = 4.0;   // [kg] point mass at the tip (payload)
+  double I1 = 0.0;   // [kg m^2] link 1 about its centre of mass
+  double I2 = 0.0;   // [kg m^2] link 2 about its centre of mass
+  double g = 9.81;   // [m/s^2] gravity, along -z
+};
+
+/// Which of the two inverse-kinematics solutions to take.
+enum class Elbow {
+  positive,  // phi2 in [0, pi]: the equations as printed in the paper
+  negative,  // the mirror pose: phi2 in [-pi, 0]
+};
+
+/// Throws InputError unless lengths are positive and finite, masses and inertias
+/// non-negative and finite, g finite.
+void validate(const ArmParams& arm);
+
+/// Tip position (y, z) [m] for joint angles phi [rad].
+Vec2 forward_kinematics(const ArmParams& arm, const Vec2& phi);
+
+/// d(y, z)/d(phi1, phi2).
+Mat2 jacobian(const ArmParams& arm, const Vec2& phi);
+
+/// Tip velocity (dy/dt, dz/dt) [m/s] = J(phi) dphi.
+Vec2 tip_velocity(const ArmParams& arm, const Vec2& phi, const Vec2& dphi);
+
+/// Joint angles placing the tip at (y, z). Throws InputError when the point is
+/// out of reach (r > l1 + l2 or r < |l1 - l2|) or not finite.
+Vec2 inverse_kinematics(const ArmParams& arm, const Vec2& tip, Elbow elbow = Elbow::positive);
+
+/// Inverse kinematics of every knot, phi1 unwrapped along the path so consecutive
+/// knots never jump by 2 pi. Error messages name the knot (1-based).
+std::vector<Vec2> inverse_kinematics(const ArmParams& arm, const std::vector<Vec2>& knots,
+                                     Elbow elbow = Elbow::positive);
+
+}  // namespace twolink

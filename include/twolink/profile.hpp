@@ -1,0 +1,33 @@
+// Tip-speed profile (method.md section 4, paper eq. 22): breakpoints at knots,
+// the speed piecewise linear in TIME between the current times of consecutive
+// breakpoint knots, so it moves with the knots when they are retimed.
+#pragma once
+
+#include <twolink/types.hpp>
+
+#include <vector>
+
+namespace twolink {
+
+struct ProfileBreakpoint {
+  int knot;      // 1-based knot number
+  double speed;  // [m/s]
+};
+
+struct SpeedProfile {
+  std::vector<ProfileBreakpoint> breakpoints;  // first at knot 1, last at knot N
+};
+
+/// Throws InputError unless the profile starts at knot 1 and ends at knot N, knot
+/// numbers strictly increase, speeds are finite and non-negative, zero at both ends
+/// (rest) and non-zero at every interior breakpoint.
+void validate(const SpeedProfile& profile, std::size_t knot_count);
+
+/// The profile speed at time t given the current knot times.
+double profile_speed(const SpeedProfile& profile, const std::vector<double>& knot_times, double t);
+
+/// The profile speed at every knot (vbs_i) given the current knot times.
+std::vector<double> profile_speeds_at_knots(const SpeedProfile& profile,
+                                            const std::vector<double>& knot_times);
+
+}  // namespace twolink

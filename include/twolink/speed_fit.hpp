@@ -1,0 +1,64 @@
+// Nonlinear time scaling (method.md section 5, paper eqs. 16-21): each knot
+// interval is stretched by its own factor, iteratively, so the tip speed at the
+// knots approaches the profile; the best iteration is selected from the history.
+#pragma once
+
+#include <twolink/arm.hpp>
+#include <twolink/profile.hpp>
+
+#include <array>
+#include <vector>
+
+namespace twolink {
+
+struct SpeedFitOptions {
+  int iterations = 30;                       // number of updates after iteration 0
+  std::array<double, 2> first_clamp{0.5, 1.5};  // [lo, hi] for the update 0 -> 1
+  std::array<double, 2> clamp{0.25, 4.0};       // [lo, hi] for every later update
+  double plateau = 0.10;  // iterations with error_norm <= (1 + plateau) E* form the plateau
+};
+
+/// Throws InputError unless iterations >= 0, plateau >= 0 and finite, and each
+/// clamp interval is positive with lo <= 1 <= hi.
+void validate(const SpeedFitOptions& options);
+
+/// Tip speed against the profile at the knots, for one set of knot times.
+struct KnotSpeedError {
+  std::vector<double> speed;          // vb_i [m/s], |J(phi_i) phi'_i|
+  std::vector<double> profile_speed;  // vbs_i [m/s]
+  std::vector<double> error;          // E_i, relative, in [-1, 1]
+  double error_norm = 0.0;            // sqrt(sum E_i^2 / N)
+};
+
+/// Speeds below this count as exactly zero (the clamped ends are 0 analytically).
+inline constexpr double kZeroSpeed = 1e-12;  // [m/s]
+
+/// Evaluates the knot speeds of the clamped spline through knot_angles at knot_times.
+KnotSpeedError knot_speed_error(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
+                                const std::vector<double>& knot_times,
+                                const SpeedProfile& profile);
+
+struct SpeedFitIteration {
+  int iteration = 0;
+  double tf = 0.0;           // [s]
+  double error_norm = 0.0;
+  double lambda_norm = 0.0;  // sqrt(sum lambda_bar_i^2 / (N-1)), unclamped
+  std::vector<double> knot_times;  // [s]
+};
+
+struct SpeedFitResult {
+  std::vector<SpeedFitIteration> history;  // iterations 0..options.iterations
+  int best_iteration = 0;                  // index into history (= its iteration number)
+  const SpeedFitIteration& best() const { return history[static_cast<std::size_t>(best_iteration)]; }
+};
+
+/// Runs the fit from `initial_knot_times` (iteration 0, normally the linearly
+/// scaled times). The knot angles never change.
+SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
+                                 const std::vector<double>& initial_knot_times,
+                                 const SpeedProfile& profile, const SpeedFitOptions& options = {});
+
+/// The selection rule of method.md section 5 step 5, on a history.
+int select_best_iteration(const std::vector<SpeedFitIteration>& history, double plateau);
+
+}  // namespace twolink

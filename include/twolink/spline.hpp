@@ -1,0 +1,78 @@
+// Cubic spline over non-uniform knots, with the interface of scipy's
+// CubicSpline: clamped, natural and not-a-knot ends, the same coefficients
+// (solved in O(N) on the tridiagonal system for the knot slopes).
+#pragma once
+
+#include <twolink/types.hpp>
+
+#include <array>
+#include <vector>
+
+namespace twolink {
+
+/// One end condition of a cubic spline.
+struct BoundaryCondition {
+  enum class Type {
+    first_derivative,   // given slope at the end ("clamped" when 0)
+    second_derivative,  // given curvature at the end ("natural" when 0)
+    not_a_knot,         // the third derivative is continuous at the second knot
+  };
+  Type type = Type::first_derivative;
+  double value = 0.0;
+
+  static BoundaryCondition clamped(double slope = 0.0) { return {Type::first_derivative, slope}; }
+  static BoundaryCondition natural(double curvature = 0.0) {
+    return {Type::second_derivative, curvature};
+  }
+  static BoundaryCondition not_a_knot() { return {Type::not_a_knot, 0.0}; }
+};
+
+/// Extremes of one derivative on one piece [x_i, x_{i+1}].
+struct PieceExtrema {
+  double min;
+  double max;
+};
+
+/// Piecewise cubic y(x) with y(x_i) = y_i, twice continuously differentiable.
+/// Piece i is c[i][0] u^3 + c[i][1] u^2 + c[i][2] u + c[i][3], u = x - x_i
+/// (scipy's coefficient order). Outside [x_0, x_n] the end pieces extrapolate.
+class CubicSpline {
+ public:
+  CubicSpline() = default;
+  /// x strictly increasing and finite, at least 2 points. Throws InputError otherwise.
+  CubicSpline(std::vector<double> x, std::vector<double> y,
+              BoundaryCondition start = BoundaryCondition::clamped(),
+              BoundaryCondition end = BoundaryCondition::clamped());
+
+  /// The derivative of order `derivative` (0..3) at x.
+  double operator()(double x, int derivative = 0) const;
+  /// The same over many x at once.
+  std::vector<double> operator()(const std::vector<double>& x, int derivative = 0) const;
+
+  /// Exact minimum and maximum of the first (order 1) or second (order 2)
+  /// derivative on each piece: a quadratic's vertex and ends, a line's ends.
+  std::vector<PieceExtrema> derivative_extrema(int order) const;
+  /// max over the whole spline of |derivative of order 1 or 2|.
+  double max_abs_derivative(int order) const;
+
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& y() const { return y_; }
+  /// y'(x_i): the slopes solved for at the knots.
+  const std::vector<double>& knot_slopes() const { return slopes_; }
+  const std::vector<std::array<double, 4>>& coefficients() const { return c_; }
+  std::size_t piece_count() const { return c_.size(); }
+  /// Index of the piece holding x (end pieces for x outside).
+  std::size_t piece_of(double x) const;
+
+ private:
+  std::vector<double> x_, y_, slopes_;
+  std::vector<std::array<double, 4>> c_;
+};
+
+/// Knot slopes y'(x_i) of the cubic spline, without building the pieces: the
+/// O(N) tridiagonal solve alone. Used in the speed-fit loop, where only the
+/// slopes at the knots matter.
+std::vector<double> cubic_spline_slopes(const std::vector<double>& x, const std::vector<double>& y,
+                                        BoundaryCondition start, BoundaryCondition end);
+
+}  // namespace twolink

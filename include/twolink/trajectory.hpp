@@ -1,0 +1,38 @@
+// Joint trajectory of the paper (eq. 8): each joint angle a clamped cubic spline
+// through the knot angles at the knot times, so the arm starts and ends at rest.
+#pragma once
+
+#include <twolink/spline.hpp>
+#include <twolink/types.hpp>
+
+#include <vector>
+
+namespace twolink {
+
+class JointTrajectory {
+ public:
+  JointTrajectory() = default;
+  /// knot_times strictly increasing, one per knot angle. Fits both splines.
+  JointTrajectory(std::vector<double> knot_times, const std::vector<Vec2>& knot_angles);
+
+  Vec2 position(double t) const;      // [rad]
+  Vec2 velocity(double t) const;      // [rad/s]
+  Vec2 acceleration(double t) const;  // [rad/s^2]
+
+  double duration() const { return knot_times_.back() - knot_times_.front(); }  // [s]
+  const std::vector<double>& knot_times() const { return knot_times_; }
+  const CubicSpline& joint(int j) const { return splines_[static_cast<std::size_t>(j)]; }
+
+  /// max over the continuous trajectory of |phi_j'| and |phi_j''|, per joint.
+  Vec2 max_abs_velocity() const;
+  Vec2 max_abs_acceleration() const;
+
+ private:
+  std::vector<double> knot_times_;
+  std::array<CubicSpline, 2> splines_;
+};
+
+/// Evenly spaced knot times t_i = (i-1) tf/(N-1) (method.md section 2).
+std::vector<double> uniform_knot_times(std::size_t knot_count, double tf);
+
+}  // namespace twolink

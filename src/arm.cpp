@@ -1,0 +1,101 @@
+#include <twolink/arm.hpp>
+
+#include "check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace twolink {
+
+using detail::num;
+
+void validate(const ArmParams& arm) {
+  detail::require_positive("arm.l1", arm.l1);
+  detail::require_positive("arm.l2", arm.l2);
+  detail::require_non_negative("arm.lc1", arm.lc1);
+  detail::require_non_negative("arm.lc2", arm.lc2);
+  detail::require_non_negative("arm.m1", arm.m1);
+  detail::require_non_negative("arm.m2", arm.m2);
+  detail::require_non_negative("arm.ma", arm.ma);
+  detail::require_non_negative("arm.mb", arm.mb);
+  detail::require_non_negative("arm.I1", arm.I1);
+  detail::require_non_negative("arm.I2", arm.I2);
+  detail::require_finite("arm.g", arm.g);
+}
+
+Vec2 forward_kinematics(const ArmParams& arm, const Vec2& phi) {
+  const double a12 = phi[0] + phi[1];
+  return {arm.l1 * std::cos(phi[0]) + arm.l2 * std::cos(a12),
+          arm.l1 * std::sin(phi[0]) + arm.l2 * std::sin(a12)};
+}
+
+Mat2 jacobian(const ArmParams& arm, const Vec2& phi) {
+  const double a12 = phi[0] + phi[1];
+  const double s1 = std::sin(phi[0]), c1 = std::cos(phi[0]);
+  const double s12 = std::sin(a12), c12 = std::cos(a12);
+  Mat2 j;
+  j << -arm.l1 * s1 - arm.l2 * s12, -arm.l2 * s12,  //
+      arm.l1 * c1 + arm.l2 * c12, arm.l2 * c12;
+  return j;
+}
+
+Vec2 tip_velocity(const ArmParams& arm, const Vec2& phi, const Vec2& dphi) {
+  return jacobian(arm, phi) * dphi;
+}
+
+namespace {
+
+// Reach check before any acos: a knot beyond reach is an error, not something to
+// clamp away; only round-off is clamped afterwards (pitfalls: NaN from acos).
+Vec2 solve_ik(const ArmParams& arm, const Vec2& tip, Elbow elbow, const std::string& item) {
+  if (!std::isfinite(tip[0]) || !std::isfinite(tip[1]))
+    throw InputError(item + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) + ") is not finite");
+  const double r2 = tip.squaredNorm();
+  const double r = std::sqrt(r2);
+  const double reach = arm.l1 + arm.l2;
+  const double inner = std::abs(arm.l1 - arm.l2);
+  if (r > reach)
+    throw InputError(item + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) +
+                     ") is out of reach: distance " + num(r) + " m > l1+l2 = " + num(reach) +
+                     " m");
+  if (r == 0.0)
+    throw InputError(item + " (y=0, z=0) is at the shoulder, where the shoulder angle is "
+                     "undefined");
+  if (r < inner)
+    throw InputError(item + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) +
+                     ") is out of reach: distance " + num(r) + " m < |l1-l2| = " + num(inner) +
+                     " m");
+  const auto clamped_acos = [](double c) { return std::acos(std::clamp(c, -1.0, 1.0)); };
+  const double alpha = std::atan2(tip[1], tip[0]);
+  const double chi = clamped_acos((r2 + arm.l1 * arm.l1 - arm.l2 * arm.l2) / (2.0 * arm.l1 * r));
+  const double elbow_angle =
+      clamped_acos((r2 - arm.l1 * arm.l1 - arm.l2 * arm.l2) / (2.0 * arm.l1 * arm.l2));
+  if (elbow == Elbow::positive) return {alpha - chi, elbow_angle};
+  return {alpha + chi, -elbow_angle};
+}
+
+}  // namespace
+
+Vec2 inverse_kinematics(const ArmParams& arm, const Vec2& tip, Elbow elbow) {
+  return solve_ik(arm, tip, elbow, "point");
+}
+
+std::vector<Vec2> inverse_kinematics(const ArmParams& arm, const std::vector<Vec2>& knots,
+                                     Elbow elbow) {
+  std::vector<Vec2> angles;
+  angles.reserve(knots.size());
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    Vec2 phi = solve_ik(arm, knots[i], elbow, "knot " + std::to_string(i + 1));
+    if (!angles.empty()) {
+      // Unwrap phi1: take the 2 pi branch nearest the previous knot.
+      const double previous = angles.back()[0];
+      phi[0] += 2.0 * std::numbers::pi * std::round((previous - phi[0]) / (2.0 * std::numbers::pi));
+    }
+    angles.push_back(phi);
+  }
+  return angles;
+}
+
+}  // namespace twolink

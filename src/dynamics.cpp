@@ -1,0 +1,60 @@
+#include <twolink/dynamics.hpp>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace twolink {
+
+DynamicsCoefficients dynamics_coefficients(const ArmParams& arm, const Vec2& phi) {
+  const double k2 = arm.m2 * arm.lc2 + arm.mb * arm.l2;  // first moment of link 2 + payload
+  const double h = arm.l1 * k2;
+  const double b = arm.m2 * arm.lc2 * arm.lc2 + arm.I2 + arm.mb * arm.l2 * arm.l2;
+  const double outboard = arm.ma + arm.m2 + arm.mb;  // masses carried at the elbow
+  const double c2 = std::cos(phi[1]);
+  const double c12 = std::cos(phi[0] + phi[1]);
+  DynamicsCoefficients a{};
+  a.a11 = arm.m1 * arm.lc1 * arm.lc1 + arm.I1 + outboard * arm.l1 * arm.l1 + b + 2.0 * h * c2;
+  a.a12 = b + h * c2;
+  a.a22 = b;
+  a.a13 = h * std::sin(phi[1]);
+  a.a14 = (arm.m1 * arm.lc1 + outboard * arm.l1) * std::cos(phi[0]) + k2 * c12;
+  a.a24 = k2 * c12;
+  return a;
+}
+
+Mat2 mass_matrix(const ArmParams& arm, const Vec2& phi) {
+  const auto a = dynamics_coefficients(arm, phi);
+  Mat2 m;
+  m << a.a11, a.a12, a.a12, a.a22;
+  return m;
+}
+
+Vec2 bias_torques(const ArmParams& arm, const Vec2& phi, const Vec2& dphi) {
+  const auto a = dynamics_coefficients(arm, phi);
+  return {-a.a13 * (2.0 * dphi[0] + dphi[1]) * dphi[1] + a.a14 * arm.g,
+          a.a13 * dphi[0] * dphi[0] + a.a24 * arm.g};
+}
+
+Vec2 inverse_dynamics(const ArmParams& arm, const Vec2& phi, const Vec2& dphi,
+                      const Vec2& ddphi) {
+  return mass_matrix(arm, phi) * ddphi + bias_torques(arm, phi, dphi);
+}
+
+Vec2 forward_dynamics(const ArmParams& arm, const Vec2& phi, const Vec2& dphi, const Vec2& tau) {
+  // M is symmetric positive definite for any arm with some mass beyond the shoulder.
+  return mass_matrix(arm, phi).llt().solve(tau - bias_torques(arm, phi, dphi));
+}
+
+double kinetic_energy(const ArmParams& arm, const Vec2& phi, const Vec2& dphi) {
+  return 0.5 * dphi.dot(mass_matrix(arm, phi) * dphi);
+}
+
+double potential_energy(const ArmParams& arm, const Vec2& phi) {
+  // V with dV/dphi1 = a14 g and dV/dphi2 = a24 g.
+  const double k2 = arm.m2 * arm.lc2 + arm.mb * arm.l2;
+  const double k1 = arm.m1 * arm.lc1 + (arm.ma + arm.m2 + arm.mb) * arm.l1;
+  return arm.g * (k1 * std::sin(phi[0]) + k2 * std::sin(phi[0] + phi[1]));
+}
+
+}  // namespace twolink

@@ -1,0 +1,76 @@
+#include <twolink/profile.hpp>
+
+#include "check.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace twolink {
+
+void validate(const SpeedProfile& profile, std::size_t knot_count) {
+  const auto& bp = profile.breakpoints;
+  const std::string n = std::to_string(knot_count);
+  if (bp.size() < 2)
+    throw InputError("speed_profile: needs at least 2 breakpoints (knot 1 and knot " + n +
+                     "), got " + std::to_string(bp.size()));
+  if (bp.front().knot != 1)
+    throw InputError("speed_profile: must start at knot 1, starts at knot " +
+                     std::to_string(bp.front().knot));
+  if (bp.back().knot != static_cast<int>(knot_count))
+    throw InputError("speed_profile: must end at the last knot " + n + ", ends at knot " +
+                     std::to_string(bp.back().knot));
+  for (std::size_t i = 0; i < bp.size(); ++i) {
+    const std::string item = "speed_profile[" + std::to_string(i) + "] (knot " +
+                             std::to_string(bp[i].knot) + ")";
+    if (i > 0 && bp[i].knot <= bp[i - 1].knot)
+      throw InputError(item + ": knot numbers must strictly increase, but " +
+                       std::to_string(bp[i].knot) + " follows " + std::to_string(bp[i - 1].knot));
+    detail::require_finite(item + " speed", bp[i].speed);
+    if (bp[i].speed < 0.0)
+      throw InputError(item + " speed must be non-negative, got " + detail::num(bp[i].speed));
+    const bool end = i == 0 || i + 1 == bp.size();
+    if (end && bp[i].speed != 0.0)
+      throw InputError(item + " speed must be 0 (the arm starts and ends at rest), got " +
+                       detail::num(bp[i].speed));
+    if (!end && bp[i].speed == 0.0)
+      throw InputError(item + " speed is 0 inside the path: the motion would never arrive");
+  }
+}
+
+double profile_speed(const SpeedProfile& profile, const std::vector<double>& knot_times,
+                     double t) {
+  const auto& bp = profile.breakpoints;
+  const auto time_of = [&](const ProfileBreakpoint& b) {
+    return knot_times[static_cast<std::size_t>(b.knot - 1)];
+  };
+  if (t <= time_of(bp.front())) return bp.front().speed;
+  if (t >= time_of(bp.back())) return bp.back().speed;
+  // First breakpoint whose time is past t; t lies between it and the one before.
+  const auto it = std::upper_bound(bp.begin(), bp.end(), t, [&](double value, const auto& b) {
+    return value < time_of(b);
+  });
+  const auto& b1 = *it;
+  const auto& b0 = *(it - 1);
+  const double t0 = time_of(b0), t1 = time_of(b1);
+  const double w = (t - t0) / (t1 - t0);
+  return (1.0 - w) * b0.speed + w * b1.speed;
+}
+
+std::vector<double> profile_speeds_at_knots(const SpeedProfile& profile,
+                                            const std::vector<double>& knot_times) {
+  std::vector<double> v(knot_times.size());
+  const auto& bp = profile.breakpoints;
+  // Walk each breakpoint segment once: O(N).
+  for (std::size_t s = 0; s + 1 < bp.size(); ++s) {
+    const auto k0 = static_cast<std::size_t>(bp[s].knot - 1);
+    const auto k1 = static_cast<std::size_t>(bp[s + 1].knot - 1);
+    const double t0 = knot_times[k0], t1 = knot_times[k1];
+    for (std::size_t i = k0; i <= k1; ++i) {
+      const double w = (knot_times[i] - t0) / (t1 - t0);
+      v[i] = (1.0 - w) * bp[s].speed + w * bp[s + 1].speed;
+    }
+  }
+  return v;
+}
+
+}  // namespace twolink
