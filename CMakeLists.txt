@@ -42,7 +42,8 @@ add_library(twolink
   src/scaling.cpp
   src/speed_fit.cpp
   src/dynamics.cpp
-  src/plan.cpp)
+  src/plan.cpp
+  src/optimal.cpp)
 add_library(twolink::twolink ALIAS twolink)
 target_include_directories(twolink PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -75,6 +76,7 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS)
     io/plan_writer.cpp
     io/atomic_dir.cpp
     io/paper_example.cpp
+    io/figures.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/paper_example_data.cpp)
   target_include_directories(twolink_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
   target_link_libraries(twolink_io PUBLIC twolink::twolink PRIVATE ${TWOLINK_YAML_TARGET}

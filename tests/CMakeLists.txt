@@ -1,1 +1,45 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+find_package(orocos_kdl REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+include(GoogleTest)
 
+# One executable per test file; ctest lists every GoogleTest case.
+function(twolink_add_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE twolink::twolink GTest::gtest GTest::gtest_main
+                        rapidcheck_gtest rapidcheck)
+  target_compile_definitions(${name} PRIVATE
+    TWOLINK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TWOLINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  twolink_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+twolink_add_test(test_arm)
+twolink_add_test(test_spline)
+twolink_add_test(test_scaling)
+twolink_add_test(test_speed_fit)
+twolink_add_test(test_paper_example)
+target_link_libraries(test_paper_example PRIVATE twolink_io)
+twolink_add_test(test_properties)
+
+twolink_add_test(test_optimal)
+target_link_libraries(test_optimal PRIVATE twolink_io)
+
+twolink_add_test(test_dynamics)
+# KDL has no imported target (pitfalls.md).
+target_include_directories(test_dynamics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(test_dynamics PRIVATE ${orocos_kdl_LIBRARIES} Boost::headers)
+
+if(TWOLINK_BUILD_APP)
+  twolink_add_test(test_cli)
+  target_link_libraries(test_cli PRIVATE twolink_io nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_cli PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
+  add_dependencies(test_cli twolink_cli)
+
+  twolink_add_test(test_plot)
+  target_link_libraries(test_plot PRIVATE twolink_io nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_plot PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
+  add_dependencies(test_plot twolink_cli)
+endif()

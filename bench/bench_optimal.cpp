@@ -1,0 +1,1 @@
+// Placeholder: benchmarks of the optimal method (issue 4).

@@ -1,0 +1,1 @@
+// Placeholder: figures (issue 3) go here.

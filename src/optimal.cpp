@@ -1,0 +1,1 @@
+// Placeholder: the time-optimal method (issue 4) goes here.
