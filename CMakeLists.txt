@@ -25,7 +25,9 @@ endif()
 # Warnings for our own targets only.
 function(twolink_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                           -Wno-sign-conversion)
+                                           -Wno-sign-conversion
+                                           # g++ 12 false positive on std::string concatenation (GCC PR 105651)
+                                           $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -77,6 +79,7 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS)
     io/atomic_dir.cpp
     io/paper_example.cpp
     io/figures.cpp
+    io/figure_data.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/paper_example_data.cpp)
   target_include_directories(twolink_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
   target_link_libraries(twolink_io PUBLIC twolink::twolink PRIVATE ${TWOLINK_YAML_TARGET}

@@ -1,2 +1,150 @@
+// The speed profile (method.md section 4) and the nonlinear time scaling
+// (section 5): profile evaluation, the error and lambda norms, the interval
+// update with its clamps, and the selection rule.
+#include <twolink/twolink.hpp>
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
-// Placeholder, replaced by the real tests of this file.
+
+#include <cmath>
+
+namespace {
+
+using namespace twolink;
+using testing::HasSubstr;
+
+// Ramp up over knots 1-3, cruise to knot 5, ramp down to knot 7.
+const SpeedProfile kTrapezoid{{{1, 0.0}, {3, 0.2}, {5, 0.2}, {7, 0.0}}};
+
+TEST(SpeedProfile, LinearInTimeBetweenBreakpointKnots) {
+  // Uneven knot times: the profile follows the TIMES of knots 1, 3, 5, 7.
+  const std::vector<double> t{0.0, 1.0, 4.0, 5.0, 6.0, 6.5, 10.0};
+  EXPECT_DOUBLE_EQ(profile_speed(kTrapezoid, t, -1.0), 0.0);  // before the start
+  EXPECT_DOUBLE_EQ(profile_speed(kTrapezoid, t, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(profile_speed(kTrapezoid, t, 1.0), 0.05);  // a quarter up the 4 s ramp
+  EXPECT_DOUBLE_EQ(profile_speed(kTrapezoid, t, 4.0), 0.2);   // at knot 3
+  EXPECT_DOUBLE_EQ(profile_speed(kTrapezoid, t, 5.5), 0.2);   // cruise
+  EXPECT_DOUBLE_EQ(profile_speed(kTrapezoid, t, 8.0), 0.1);   // half way down knots 5-7 (6..10 s)
+  EXPECT_DOUBLE_EQ(profile_speed(kTrapezoid, t, 10.0), 0.0);
+  EXPECT_DOUBLE_EQ(profile_speed(kTrapezoid, t, 11.0), 0.0);  // after the end
+  const auto at_knots = profile_speeds_at_knots(kTrapezoid, t);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    EXPECT_NEAR(at_knots[i], profile_speed(kTrapezoid, t, t[i]), 1e-15) << "knot " << i + 1;
+}
+
+TEST(SpeedProfile, ValidationNamesTheBreakpoint) {
+  const auto message = [](const SpeedProfile& p, std::size_t n) {
+    try {
+      validate(p, n);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(message({{{2, 0.0}, {7, 0.0}}}, 7), HasSubstr("must start at knot 1"));
+  EXPECT_THAT(message({{{1, 0.0}, {6, 0.0}}}, 7), HasSubstr("must end at the last knot 7"));
+  EXPECT_THAT(message({{{1, 0.0}, {4, 0.1}, {3, 0.1}, {7, 0.0}}}, 7),
+              HasSubstr("strictly increase, but 3 follows 4"));
+  EXPECT_THAT(message({{{1, 0.0}, {4, -0.1}, {7, 0.0}}}, 7),
+              HasSubstr("(knot 4) speed must be non-negative, got -0.1"));
+  EXPECT_THAT(message({{{1, 0.1}, {7, 0.0}}}, 7), HasSubstr("must be 0 (the arm starts and ends"));
+  EXPECT_THAT(message({{{1, 0.0}, {4, 0.0}, {7, 0.0}}}, 7), HasSubstr("(knot 4) speed is 0 inside"));
+  EXPECT_EQ(message(kTrapezoid, 7), "no error");
+}
+
+TEST(SpeedFit, SelectionRulePrefersLambdaNormNearOneOnThePlateau) {
+  const auto it = [](int k, double e, double l) { return SpeedFitIteration{k, 1.0, e, l, {}}; };
+  // E* = 0.010 at iteration 3; the plateau (<= 0.011) holds 2, 3 and 4; 4 has
+  // the lambda norm closest to 1.
+  std::vector<SpeedFitIteration> h{it(0, 0.5, 0.4), it(1, 0.1, 0.9), it(2, 0.0105, 1.01),
+                                   it(3, 0.010, 0.97), it(4, 0.0109, 1.001), it(5, 0.02, 1.0)};
+  EXPECT_EQ(select_best_iteration(h, 0.10), 4);
+  // A narrower plateau holds iteration 3 alone: the least error wins.
+  EXPECT_EQ(select_best_iteration(h, 0.01), 3);
+  // Ties in |1 - lambda_norm| go to the earliest iteration.
+  std::vector<SpeedFitIteration> tie{it(0, 0.010, 1.02), it(1, 0.010, 0.98), it(2, 0.010, 1.02)};
+  EXPECT_EQ(select_best_iteration(tie, 0.10), 0);
+}
+
+// A short straight path, four knots.
+std::vector<Vec2> line_angles(const ArmParams& arm) {
+  return inverse_kinematics(arm, std::vector<Vec2>{{2.0, 0.5}, {2.0, 0.7}, {2.0, 0.9}, {2.0, 1.1}});
+}
+
+TEST(SpeedFit, ErrorNormAndLambdaNormFollowTheirDefinitions) {
+  const ArmParams arm;
+  const auto phi = line_angles(arm);
+  const std::vector<double> t{0.0, 1.0, 2.0, 3.0};
+  const SpeedProfile profile{{{1, 0.0}, {2, 0.3}, {3, 0.3}, {4, 0.0}}};
+  const auto e = knot_speed_error(arm, phi, t, profile);
+  // Ends: both speeds 0 (clamped spline, profile at rest): E = 0.
+  EXPECT_EQ(e.speed.front(), 0.0);
+  EXPECT_EQ(e.error.front(), 0.0);
+  EXPECT_EQ(e.error.back(), 0.0);
+  for (std::size_t i = 1; i < 3; ++i)
+    EXPECT_NEAR(e.error[i], (e.speed[i] - 0.3) / std::max(e.speed[i], 0.3), 1e-15);
+  EXPECT_NEAR(e.error_norm, std::sqrt((e.error[1] * e.error[1] + e.error[2] * e.error[2]) / 4.0),
+              1e-15);
+
+  SpeedFitOptions none;
+  none.iterations = 0;
+  const auto fit = fit_speed_profile(arm, phi, t, profile, none);
+  ASSERT_EQ(fit.history.size(), 1u);
+  // lambda_bar_i = (vb_i + vb_{i+1}) / (vbs_i + vbs_{i+1}) over the 3 intervals.
+  double sum = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double l = (e.speed[i] + e.speed[i + 1]) / (0.3 * ((i > 0) + (i < 2)));
+    sum += l * l;
+  }
+  EXPECT_NEAR(fit.history[0].lambda_norm, std::sqrt(sum / 3.0), 1e-14);
+  EXPECT_NEAR(fit.history[0].error_norm, e.error_norm, 1e-15);
+}
+
+TEST(SpeedFit, FirstUpdateIsClampedThenTheWiderClampApplies) {
+  const ArmParams arm;
+  const auto phi = line_angles(arm);
+  // Far too fast: every interval wants to stretch a lot, the first update may
+  // only stretch by 1.5, the second by 4.
+  const std::vector<double> t{0.0, 0.1, 0.2, 0.3};
+  const SpeedProfile profile{{{1, 0.0}, {2, 0.01}, {3, 0.01}, {4, 0.0}}};
+  SpeedFitOptions options;
+  options.iterations = 2;
+  const auto fit = fit_speed_profile(arm, phi, t, profile, options);
+  ASSERT_EQ(fit.history.size(), 3u);
+  EXPECT_NEAR(fit.history[1].tf, 1.5 * 0.3, 1e-12);
+  EXPECT_NEAR(fit.history[2].tf, 4.0 * 1.5 * 0.3, 1e-12);
+  // The knot times of each iteration are recorded, starting from the input.
+  EXPECT_EQ(fit.history[0].knot_times, t);
+}
+
+TEST(SpeedFit, ConvergesOnAFinePath) {
+  // Many knots on a straight line: the fit brings the knot speeds close to the profile.
+  const ArmParams arm;
+  std::vector<Vec2> knots;
+  for (int i = 0; i <= 80; ++i) knots.emplace_back(2.0, 0.2 + 0.01 * i);
+  PlanInput input;
+  input.knots = knots;
+  input.profile = SpeedProfile{{{1, 0.0}, {11, 0.05}, {71, 0.05}, {81, 0.0}}};
+  const Plan plan = plan_trajectory(input);
+  EXPECT_LT(plan.final_speed_error->error_norm, 0.01);
+  EXPECT_LT(plan.final_speed_error->error_norm, plan.speed_fit->history[0].error_norm / 10);
+}
+
+TEST(SpeedFit, OptionsValidation) {
+  SpeedFitOptions o;
+  o.iterations = -1;
+  EXPECT_THROW(validate(o), InputError);
+  o = {};
+  o.clamp = {1.5, 4.0};
+  try {
+    validate(o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "speed_fit.clamp [1.5, 4] must contain 1");
+  }
+  o = {};
+  o.first_clamp = {-0.5, 1.5};
+  EXPECT_THROW(validate(o), InputError);
+}
+
+}  // namespace
