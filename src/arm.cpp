@@ -49,22 +49,24 @@ namespace {
 
 // Reach check before any acos: a knot beyond reach is an error, not something to
 // clamp away; only round-off is clamped afterwards (pitfalls: NaN from acos).
-Vec2 solve_ik(const ArmParams& arm, const Vec2& tip, Elbow elbow, const std::string& item) {
+// `knot` is the 1-based knot number for messages, 0 for a lone point.
+Vec2 solve_ik(const ArmParams& arm, const Vec2& tip, Elbow elbow, std::size_t knot) {
+  const auto item = [knot] { return knot == 0 ? std::string("point") : "knot " + std::to_string(knot); };
   if (!std::isfinite(tip[0]) || !std::isfinite(tip[1]))
-    throw InputError(item + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) + ") is not finite");
+    throw InputError(item() + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) + ") is not finite");
   const double r2 = tip.squaredNorm();
   const double r = std::sqrt(r2);
   const double reach = arm.l1 + arm.l2;
   const double inner = std::abs(arm.l1 - arm.l2);
   if (r > reach)
-    throw InputError(item + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) +
+    throw InputError(item() + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) +
                      ") is out of reach: distance " + num(r) + " m > l1+l2 = " + num(reach) +
                      " m");
   if (r == 0.0)
-    throw InputError(item + " (y=0, z=0) is at the shoulder, where the shoulder angle is "
+    throw InputError(item() + " (y=0, z=0) is at the shoulder, where the shoulder angle is "
                      "undefined");
   if (r < inner)
-    throw InputError(item + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) +
+    throw InputError(item() + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) +
                      ") is out of reach: distance " + num(r) + " m < |l1-l2| = " + num(inner) +
                      " m");
   const auto clamped_acos = [](double c) { return std::acos(std::clamp(c, -1.0, 1.0)); };
@@ -79,7 +81,7 @@ Vec2 solve_ik(const ArmParams& arm, const Vec2& tip, Elbow elbow, const std::str
 }  // namespace
 
 Vec2 inverse_kinematics(const ArmParams& arm, const Vec2& tip, Elbow elbow) {
-  return solve_ik(arm, tip, elbow, "point");
+  return solve_ik(arm, tip, elbow, 0);
 }
 
 std::vector<Vec2> inverse_kinematics(const ArmParams& arm, const std::vector<Vec2>& knots,
@@ -87,7 +89,7 @@ std::vector<Vec2> inverse_kinematics(const ArmParams& arm, const std::vector<Vec
   std::vector<Vec2> angles;
   angles.reserve(knots.size());
   for (std::size_t i = 0; i < knots.size(); ++i) {
-    Vec2 phi = solve_ik(arm, knots[i], elbow, "knot " + std::to_string(i + 1));
+    Vec2 phi = solve_ik(arm, knots[i], elbow, i + 1);
     if (!angles.empty()) {
       // Unwrap phi1: take the 2 pi branch nearest the previous knot.
       const double previous = angles.back()[0];

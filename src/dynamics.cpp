@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace twolink {
 
@@ -42,8 +44,16 @@ Vec2 inverse_dynamics(const ArmParams& arm, const Vec2& phi, const Vec2& dphi,
 }
 
 Vec2 forward_dynamics(const ArmParams& arm, const Vec2& phi, const Vec2& dphi, const Vec2& tau) {
-  // M is symmetric positive definite for any arm with some mass beyond the shoulder.
-  return mass_matrix(arm, phi).llt().solve(tau - bias_torques(arm, phi, dphi));
+  // M is positive definite unless det M = A B - h^2 cos^2 phi2 vanishes, as it does
+  // for an arm whose only mass is at the tip with the elbow straight or folded.
+  const Mat2 m = mass_matrix(arm, phi);
+  constexpr double kSingularDeterminant = 1e-12;  // relative to a11 a22
+  const Eigen::LLT<Mat2> llt(m);
+  if (llt.info() != Eigen::Success || !(m.determinant() > kSingularDeterminant * m(0, 0) * m(1, 1)))
+    throw std::domain_error("forward_dynamics: the mass matrix is singular at phi = (" +
+                            std::to_string(phi[0]) + ", " + std::to_string(phi[1]) +
+                            "): the arm needs mass or inertia on its links, not only at the tip");
+  return llt.solve(tau - bias_torques(arm, phi, dphi));
 }
 
 double kinetic_energy(const ArmParams& arm, const Vec2& phi, const Vec2& dphi) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -68,12 +69,16 @@ double parse_number(const std::string& field, const std::string& where) {
   const double value = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || errno == ERANGE)
     throw InputError(where + ": '" + text + "' is not a number");
+  if (!std::isfinite(value)) throw InputError(where + ": '" + text + "' is not finite");
   return value;
 }
 
 }  // namespace
 
 std::vector<Vec2> read_knots_csv(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError("knots file '" + file + "' is a folder, not a file");
   std::ifstream in(file);
   if (!in)
     throw InputError("knots file '" + file + "' cannot be read: " + std::strerror(errno));
@@ -109,12 +114,12 @@ void validate_knots(const std::vector<Vec2>& knots) {
   if (knots.size() < 2)
     throw InputError("path: needs at least 2 knots, got " + std::to_string(knots.size()));
   for (std::size_t i = 0; i < knots.size(); ++i) {
-    const std::string item = "knot " + std::to_string(i + 1);
+    const auto item = [i] { return "knot " + std::to_string(i + 1); };  // only built on error
     if (!std::isfinite(knots[i][0]) || !std::isfinite(knots[i][1]))
-      throw InputError(item + " (y=" + num(knots[i][0]) + ", z=" + num(knots[i][1]) +
+      throw InputError(item() + " (y=" + num(knots[i][0]) + ", z=" + num(knots[i][1]) +
                        ") is not finite");
     if (i > 0 && knots[i] == knots[i - 1])
-      throw InputError(item + " (y=" + num(knots[i][0]) + ", z=" + num(knots[i][1]) +
+      throw InputError(item() + " (y=" + num(knots[i][0]) + ", z=" + num(knots[i][1]) +
                        ") coincides with knot " + std::to_string(i));
   }
 }

@@ -13,10 +13,10 @@ void validate(const PlanInput& input) {
   validate_knots(input.knots);
   detail::require_positive("tf", input.tf);
   validate(input.limits);
-  if (input.profile) {
-    validate(*input.profile, input.knots.size());
-    validate(input.speed_fit);
-  }
+  // The speed-fit options are checked even without a profile: a bad value in the
+  // input is an error whether or not it is used.
+  validate(input.speed_fit);
+  if (input.profile) validate(*input.profile, input.knots.size());
 }
 
 namespace {
@@ -48,9 +48,9 @@ Plan plan_trajectory(const PlanInput& input) {
   if (input.profile) {
     plan.speed_fit = fit_speed_profile(input.arm, plan.knot_angles, plan.scaled.knot_times(),
                                        *input.profile, input.speed_fit);
-    plan.final = JointTrajectory(plan.speed_fit->best().knot_times, plan.knot_angles);
-    plan.final_speed_error =
-        knot_speed_error(input.arm, plan.knot_angles, plan.final.knot_times(), *input.profile);
+    const auto& best = plan.speed_fit->best();
+    plan.final = JointTrajectory(best.knot_times, plan.knot_angles);
+    plan.final_speed_error = knot_speed_error(best.knot_speeds, best.knot_times, *input.profile);
   } else {
     plan.final = plan.scaled;
   }

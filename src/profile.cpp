@@ -58,19 +58,24 @@ double profile_speed(const SpeedProfile& profile, const std::vector<double>& kno
 
 std::vector<double> profile_speeds_at_knots(const SpeedProfile& profile,
                                             const std::vector<double>& knot_times) {
-  std::vector<double> v(knot_times.size());
+  std::vector<double> v;
+  profile_speeds_at_knots(profile, knot_times, v);
+  return v;
+}
+
+void profile_speeds_at_knots(const SpeedProfile& profile, const std::vector<double>& knot_times,
+                             std::vector<double>& v) {
+  v.resize(knot_times.size());
   const auto& bp = profile.breakpoints;
   // Walk each breakpoint segment once: O(N).
   for (std::size_t s = 0; s + 1 < bp.size(); ++s) {
     const auto k0 = static_cast<std::size_t>(bp[s].knot - 1);
     const auto k1 = static_cast<std::size_t>(bp[s + 1].knot - 1);
-    const double t0 = knot_times[k0], t1 = knot_times[k1];
-    for (std::size_t i = k0; i <= k1; ++i) {
-      const double w = (knot_times[i] - t0) / (t1 - t0);
-      v[i] = (1.0 - w) * bp[s].speed + w * bp[s + 1].speed;
-    }
+    const double t0 = knot_times[k0];
+    const double slope = (bp[s + 1].speed - bp[s].speed) / (knot_times[k1] - t0);
+    for (std::size_t i = k0; i < k1; ++i) v[i] = bp[s].speed + slope * (knot_times[i] - t0);
   }
-  return v;
+  v.back() = bp.back().speed;
 }
 
 }  // namespace twolink

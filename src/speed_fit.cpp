@@ -27,42 +27,52 @@ void validate(const SpeedFitOptions& options) {
 
 namespace {
 
-// Tip speeds at the knots: the knot slopes of the clamped splines are phi'_i, so
-// one tridiagonal solve per joint is all an iteration needs.
-std::vector<double> knot_tip_speeds(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
-                                    const std::vector<double>& knot_times,
-                                    std::vector<double>& scratch) {
-  const std::size_t n = knot_angles.size();
-  std::array<std::vector<double>, 2> slopes;
-  for (int j = 0; j < 2; ++j) {
-    scratch.resize(n);
-    for (std::size_t i = 0; i < n; ++i) scratch[i] = knot_angles[i][j];
-    slopes[static_cast<std::size_t>(j)] = cubic_spline_slopes(
-        knot_times, scratch, BoundaryCondition::clamped(), BoundaryCondition::clamped());
+// Tip speeds at the knots for changing knot times. The knot angles never change,
+// so their Jacobians are computed once; each evaluation is then one shared
+// tridiagonal solve for both joints' knot slopes (phi'_i), allocation-free.
+class KnotSpeedEvaluator {
+ public:
+  KnotSpeedEvaluator(const ArmParams& arm, const std::vector<Vec2>& knot_angles)
+      : angles_(static_cast<Eigen::Index>(knot_angles.size()), 2),
+        slopes_(static_cast<Eigen::Index>(knot_angles.size()), 2) {
+    jacobians_.reserve(knot_angles.size());
+    for (std::size_t i = 0; i < knot_angles.size(); ++i) {
+      angles_.row(static_cast<Eigen::Index>(i)) = knot_angles[i].transpose();
+      jacobians_.push_back(jacobian(arm, knot_angles[i]));
+    }
   }
-  std::vector<double> speed(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double v = tip_velocity(arm, knot_angles[i], {slopes[0][i], slopes[1][i]}).norm();
-    speed[i] = v < kZeroSpeed ? 0.0 : v;
-  }
-  return speed;
-}
 
-KnotSpeedError compare(std::vector<double> speed, std::vector<double> profile_speed) {
-  KnotSpeedError out;
+  /// vb_i into `speed` (resized to N).
+  void speeds(const std::vector<double>& knot_times, std::vector<double>& speed) {
+    cubic_spline_slopes(knot_times, angles_, BoundaryCondition::clamped(),
+                        BoundaryCondition::clamped(), slopes_, workspace_);
+    speed.resize(jacobians_.size());
+    for (std::size_t i = 0; i < jacobians_.size(); ++i) {
+      const double v =
+          (jacobians_[i] * slopes_.row(static_cast<Eigen::Index>(i)).transpose()).norm();
+      speed[i] = v < kZeroSpeed ? 0.0 : v;
+    }
+  }
+
+ private:
+  Eigen::MatrixXd angles_, slopes_;  // N x 2: one column per joint
+  std::vector<Mat2> jacobians_;
+  SplineWorkspace workspace_;
+};
+
+// E_i into `error`; returns error_norm. Profile speeds below kZeroSpeed are zeroed.
+double relative_errors(const std::vector<double>& speed, std::vector<double>& profile_speed,
+                       std::vector<double>& error) {
   const std::size_t n = speed.size();
-  out.error.resize(n);
+  error.resize(n);
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (profile_speed[i] < kZeroSpeed) profile_speed[i] = 0.0;
     const double larger = std::max(speed[i], profile_speed[i]);
-    out.error[i] = larger == 0.0 ? 0.0 : (speed[i] - profile_speed[i]) / larger;
-    sum += out.error[i] * out.error[i];
+    error[i] = larger == 0.0 ? 0.0 : (speed[i] - profile_speed[i]) / larger;
+    sum += error[i] * error[i];
   }
-  out.error_norm = std::sqrt(sum / static_cast<double>(n));
-  out.speed = std::move(speed);
-  out.profile_speed = std::move(profile_speed);
-  return out;
+  return std::sqrt(sum / static_cast<double>(n));
 }
 
 }  // namespace
@@ -70,9 +80,19 @@ KnotSpeedError compare(std::vector<double> speed, std::vector<double> profile_sp
 KnotSpeedError knot_speed_error(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
                                 const std::vector<double>& knot_times,
                                 const SpeedProfile& profile) {
-  std::vector<double> scratch;
-  return compare(knot_tip_speeds(arm, knot_angles, knot_times, scratch),
-                 profile_speeds_at_knots(profile, knot_times));
+  std::vector<double> speed;
+  KnotSpeedEvaluator(arm, knot_angles).speeds(knot_times, speed);
+  return knot_speed_error(std::move(speed), knot_times, profile);
+}
+
+KnotSpeedError knot_speed_error(std::vector<double> knot_speeds,
+                                const std::vector<double>& knot_times,
+                                const SpeedProfile& profile) {
+  KnotSpeedError out;
+  out.speed = std::move(knot_speeds);
+  out.profile_speed = profile_speeds_at_knots(profile, knot_times);
+  out.error_norm = relative_errors(out.speed, out.profile_speed, out.error);
+  return out;
 }
 
 int select_best_iteration(const std::vector<SpeedFitIteration>& history, double plateau) {
@@ -107,27 +127,28 @@ SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& 
   SpeedFitResult result;
   result.history.reserve(static_cast<std::size_t>(options.iterations) + 1);
   std::vector<double> times = initial_knot_times;
-  std::vector<double> dt(n - 1), scratch;
+  // Buffers reused by every iteration: the loop allocates only the history.
+  std::vector<double> lambda_bar(n - 1), speed, target, error;
+  KnotSpeedEvaluator evaluator(arm, knot_angles);
   for (int k = 0;; ++k) {
-    const KnotSpeedError e = compare(knot_tip_speeds(arm, knot_angles, times, scratch),
-                                     profile_speeds_at_knots(profile, times));
+    evaluator.speeds(times, speed);
+    profile_speeds_at_knots(profile, times, target);
+    const double error_norm = relative_errors(speed, target, error);
     // lambda_bar_i = (vb_i + vb_{i+1}) / (vbs_i + vbs_{i+1}): eqs. 16-17 combined.
     double lambda_sum = 0.0;
     for (std::size_t i = 0; i + 1 < n; ++i) {
-      const double target = e.profile_speed[i] + e.profile_speed[i + 1];
-      dt[i] = target == 0.0 ? 1.0 : (e.speed[i] + e.speed[i + 1]) / target;
-      lambda_sum += dt[i] * dt[i];
+      const double wanted = target[i] + target[i + 1];
+      lambda_bar[i] = wanted == 0.0 ? 1.0 : (speed[i] + speed[i + 1]) / wanted;
+      lambda_sum += lambda_bar[i] * lambda_bar[i];
     }
-    result.history.push_back({k, times.back() - times.front(), e.error_norm,
-                              std::sqrt(lambda_sum / static_cast<double>(n - 1)), times});
+    result.history.push_back({k, times.back() - times.front(), error_norm,
+                              std::sqrt(lambda_sum / static_cast<double>(n - 1)), times, speed});
     if (k == options.iterations) break;
     // Stretch each interval by its clamped factor, then rebuild the knot times.
     const auto& [lo, hi] = k == 0 ? options.first_clamp : options.clamp;
-    const std::vector<double> previous = times;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      const double factor = std::clamp(dt[i], lo, hi);
-      times[i + 1] = times[i] + factor * (previous[i + 1] - previous[i]);
-    }
+    const std::vector<double>& previous = result.history.back().knot_times;
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      times[i + 1] = times[i] + std::clamp(lambda_bar[i], lo, hi) * (previous[i + 1] - previous[i]);
   }
   result.best_iteration = select_best_iteration(result.history, options.plateau);
   return result;

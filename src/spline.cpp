@@ -21,8 +21,9 @@ void check_data(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() < 2)
     throw InputError("spline: needs at least 2 points, got " + std::to_string(x.size()));
   for (std::size_t i = 0; i < x.size(); ++i) {
-    detail::require_finite("spline x[" + std::to_string(i) + "]", x[i]);
-    detail::require_finite("spline y[" + std::to_string(i) + "]", y[i]);
+    // Names are built only on failure: this check runs in every refit.
+    if (!std::isfinite(x[i])) detail::require_finite("spline x[" + std::to_string(i) + "]", x[i]);
+    if (!std::isfinite(y[i])) detail::require_finite("spline y[" + std::to_string(i) + "]", y[i]);
     if (i > 0 && !(x[i] > x[i - 1]))
       throw InputError("spline: x must strictly increase, but x[" + std::to_string(i) +
                        "] = " + detail::num(x[i]) + " <= x[" + std::to_string(i - 1) +
@@ -30,95 +31,120 @@ void check_data(const std::vector<double>& x, const std::vector<double>& y) {
   }
 }
 
-// Thomas algorithm for a tridiagonal system: lower[i] multiplies s[i-1] in row i,
-// upper[i] multiplies s[i+1]. O(n), in place on diag and rhs.
-void solve_tridiagonal(const std::vector<double>& lower, std::vector<double>& diag,
-                       const std::vector<double>& upper, std::vector<double>& rhs) {
-  const std::size_t n = diag.size();
-  for (std::size_t i = 1; i < n; ++i) {
-    const double w = lower[i] / diag[i - 1];
-    diag[i] -= w * upper[i - 1];
-    rhs[i] -= w * rhs[i - 1];
-  }
-  rhs[n - 1] /= diag[n - 1];
-  for (std::size_t i = n - 1; i-- > 0;) rhs[i] = (rhs[i] - upper[i] * rhs[i + 1]) / diag[i];
-}
-
 }  // namespace
 
-// The knot slopes, by the same equations as scipy.interpolate.CubicSpline.
-std::vector<double> cubic_spline_slopes(const std::vector<double>& x, const std::vector<double>& y,
-                                        BoundaryCondition start, BoundaryCondition end) {
+// The knot slopes, by the same equations as scipy.interpolate.CubicSpline: row i
+// of the tridiagonal system is lower_i s_{i-1} + diag_i s_i + upper_i s_{i+1} = rhs_i,
+// solved by the Thomas algorithm. The elimination factors depend on x only and are
+// shared by all columns. This runs in every speed-fit iteration: plain loops, no
+// allocation once the workspace has grown.
+void cubic_spline_slopes(const std::vector<double>& x, const Eigen::Ref<const Eigen::MatrixXd>& y,
+                         BoundaryCondition start, BoundaryCondition end,
+                         Eigen::Ref<Eigen::MatrixXd> slopes, SplineWorkspace& ws) {
   const std::size_t n = x.size();
-  std::vector<double> dx(n - 1), slope(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    dx[i] = x[i + 1] - x[i];
-    slope[i] = (y[i + 1] - y[i]) / dx[i];
-  }
-  // Two points leave not-a-knot undetermined; scipy takes the chord's slope.
-  if (n == 2) {
-    if (start.type == Type::not_a_knot) start = BoundaryCondition::clamped(slope[0]);
-    if (end.type == Type::not_a_knot) end = BoundaryCondition::clamped(slope[0]);
-  }
+  const std::size_t m = n - 1;  // index of the last knot
+  ws.dx.resize(m);
+  double* __restrict dx = ws.dx.data();
+  for (std::size_t i = 0; i < m; ++i) dx[i] = x[i + 1] - x[i];
+
   // Three points with not-a-knot at both ends: the parabola through them.
   if (n == 3 && start.type == Type::not_a_knot && end.type == Type::not_a_knot) {
     Eigen::Matrix3d a;
     a << 1, 1, 0, dx[1], 2 * (dx[0] + dx[1]), dx[0], 0, 1, 1;
-    const Eigen::Vector3d b(2 * slope[0], 3 * (dx[0] * slope[1] + dx[1] * slope[0]),
-                            2 * slope[1]);
-    const Eigen::Vector3d s = a.partialPivLu().solve(b);
-    return {s[0], s[1], s[2]};
+    const auto lu = a.partialPivLu();
+    for (Eigen::Index c = 0; c < y.cols(); ++c) {
+      const double c0 = (y(1, c) - y(0, c)) / dx[0], c1 = (y(2, c) - y(1, c)) / dx[1];
+      slopes.col(c) = lu.solve(Eigen::Vector3d(2 * c0, 3 * (dx[0] * c1 + dx[1] * c0), 2 * c1));
+    }
+    return;
   }
+  // Two points leave not-a-knot undetermined; scipy takes the chord's slope.
+  const bool chord_start = n == 2 && start.type == Type::not_a_knot;
+  const bool chord_end = n == 2 && end.type == Type::not_a_knot;
+  const bool slope_start = chord_start || start.type == Type::first_derivative;
+  const bool slope_end = chord_end || end.type == Type::first_derivative;
 
-  std::vector<double> lower(n, 0.0), diag(n, 0.0), upper(n, 0.0), rhs(n, 0.0);
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    lower[i] = dx[i];
-    diag[i] = 2.0 * (dx[i - 1] + dx[i]);
+  // Matrix and elimination in one pass: factor_i = lower_i / diag_{i-1}.
+  ws.factor.resize(n);
+  ws.diag.resize(n);
+  ws.upper.resize(n);
+  double* __restrict factor = ws.factor.data();
+  double* __restrict diag = ws.diag.data();
+  double* __restrict upper = ws.upper.data();
+  if (slope_start) {
+    diag[0] = 1.0;
+    upper[0] = 0.0;
+  } else if (start.type == Type::not_a_knot) {
+    diag[0] = dx[1];
+    upper[0] = x[2] - x[0];
+  } else {
+    diag[0] = 2.0 * dx[0];
+    upper[0] = dx[0];
+  }
+  for (std::size_t i = 1; i < m; ++i) {
+    factor[i] = dx[i] / diag[i - 1];
+    diag[i] = 2.0 * (dx[i - 1] + dx[i]) - factor[i] * upper[i - 1];
     upper[i] = dx[i - 1];
-    rhs[i] = 3.0 * (dx[i] * slope[i - 1] + dx[i - 1] * slope[i]);
   }
-  switch (start.type) {
-    case Type::not_a_knot: {
+  double lower_end;
+  if (slope_end) {
+    diag[m] = 1.0;
+    lower_end = 0.0;
+  } else if (end.type == Type::not_a_knot) {
+    diag[m] = dx[n - 3];
+    lower_end = x[m] - x[n - 3];
+  } else {
+    diag[m] = 2.0 * dx[m - 1];
+    lower_end = dx[m - 1];
+  }
+  factor[m] = lower_end / diag[m - 1];
+  diag[m] -= factor[m] * upper[m - 1];
+
+  for (Eigen::Index c = 0; c < y.cols(); ++c) {
+    const double* __restrict yc = y.col(c).data();
+    double* __restrict r = slopes.col(c).data();
+    const auto chord = [&](std::size_t i) { return (yc[i + 1] - yc[i]) / dx[i]; };
+    if (chord_start) {
+      r[0] = chord(0);
+    } else if (start.type == Type::first_derivative) {
+      r[0] = start.value;
+    } else if (start.type == Type::not_a_knot) {
       const double d = x[2] - x[0];
-      diag[0] = dx[1];
-      upper[0] = d;
-      rhs[0] = ((dx[0] + 2 * d) * dx[1] * slope[0] + dx[0] * dx[0] * slope[1]) / d;
-      break;
+      r[0] = ((dx[0] + 2 * d) * dx[1] * chord(0) + dx[0] * dx[0] * chord(1)) / d;
+    } else {
+      r[0] = -0.5 * start.value * dx[0] * dx[0] + 3.0 * (yc[1] - yc[0]);
     }
-    case Type::first_derivative:
-      diag[0] = 1.0;
-      upper[0] = 0.0;
-      rhs[0] = start.value;
-      break;
-    case Type::second_derivative:
-      diag[0] = 2.0 * dx[0];
-      upper[0] = dx[0];
-      rhs[0] = -0.5 * start.value * dx[0] * dx[0] + 3.0 * (y[1] - y[0]);
-      break;
-  }
-  switch (end.type) {
-    case Type::not_a_knot: {
-      const double d = x[n - 1] - x[n - 3];
-      diag[n - 1] = dx[n - 3];
-      lower[n - 1] = d;
-      rhs[n - 1] =
-          (dx[n - 2] * dx[n - 2] * slope[n - 3] + (2 * d + dx[n - 2]) * dx[n - 3] * slope[n - 2]) /
-          d;
-      break;
+    // Interior right-hand sides with forward elimination, chords carried along.
+    double previous_chord = m > 1 ? chord(0) : 0.0;
+    for (std::size_t i = 1; i < m; ++i) {
+      const double next_chord = chord(i);
+      r[i] = 3.0 * (dx[i] * previous_chord + dx[i - 1] * next_chord) - factor[i] * r[i - 1];
+      previous_chord = next_chord;
     }
-    case Type::first_derivative:
-      diag[n - 1] = 1.0;
-      lower[n - 1] = 0.0;
-      rhs[n - 1] = end.value;
-      break;
-    case Type::second_derivative:
-      diag[n - 1] = 2.0 * dx[n - 2];
-      lower[n - 1] = dx[n - 2];
-      rhs[n - 1] = 0.5 * end.value * dx[n - 2] * dx[n - 2] + 3.0 * (y[n - 1] - y[n - 2]);
-      break;
+    if (chord_end) {
+      r[m] = chord(0);
+    } else if (end.type == Type::first_derivative) {
+      r[m] = end.value;
+    } else if (end.type == Type::not_a_knot) {
+      const double d = x[m] - x[n - 3];
+      r[m] = (dx[m - 1] * dx[m - 1] * chord(n - 3) + (2 * d + dx[m - 1]) * dx[n - 3] * chord(m - 1)) / d;
+    } else {
+      r[m] = 0.5 * end.value * dx[m - 1] * dx[m - 1] + 3.0 * (yc[m] - yc[m - 1]);
+    }
+    r[m] = (r[m] - factor[m] * r[m - 1]) / diag[m];
+    for (std::size_t i = m; i-- > 0;) r[i] = (r[i] - upper[i] * r[i + 1]) / diag[i];
   }
-  solve_tridiagonal(lower, diag, upper, rhs);
-  return rhs;
+}
+
+std::vector<double> cubic_spline_slopes(const std::vector<double>& x, const std::vector<double>& y,
+                                        BoundaryCondition start, BoundaryCondition end) {
+  check_data(x, y);
+  std::vector<double> slopes(x.size());
+  SplineWorkspace ws;
+  cubic_spline_slopes(x, Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size())),
+                      start, end, Eigen::Map<Eigen::VectorXd>(slopes.data(), static_cast<Eigen::Index>(slopes.size())),
+                      ws);
+  return slopes;
 }
 
 CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, BoundaryCondition start,

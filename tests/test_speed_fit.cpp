@@ -53,7 +53,7 @@ TEST(SpeedProfile, ValidationNamesTheBreakpoint) {
 }
 
 TEST(SpeedFit, SelectionRulePrefersLambdaNormNearOneOnThePlateau) {
-  const auto it = [](int k, double e, double l) { return SpeedFitIteration{k, 1.0, e, l, {}}; };
+  const auto it = [](int k, double e, double l) { return SpeedFitIteration{k, 1.0, e, l, {}, {}}; };
   // E* = 0.010 at iteration 3; the plateau (<= 0.011) holds 2, 3 and 4; 4 has
   // the lambda norm closest to 1.
   std::vector<SpeedFitIteration> h{it(0, 0.5, 0.4), it(1, 0.1, 0.9), it(2, 0.0105, 1.01),

@@ -22,7 +22,9 @@ Vec2 bias_torques(const ArmParams& arm, const Vec2& phi, const Vec2& dphi);
 /// Joint torques tau = M phi'' + Q [N m] for a given motion.
 Vec2 inverse_dynamics(const ArmParams& arm, const Vec2& phi, const Vec2& dphi, const Vec2& ddphi);
 
-/// Joint accelerations phi'' = M^-1 (tau - Q) [rad/s^2] under given torques.
+/// Joint accelerations phi'' = M^-1 (tau - Q) [rad/s^2] under given torques. Throws
+/// std::domain_error where M is singular (an arm whose only mass is a tip point mass,
+/// with the elbow straight or folded).
 Vec2 forward_dynamics(const ArmParams& arm, const Vec2& phi, const Vec2& dphi, const Vec2& tau);
 
 /// Kinetic energy 0.5 phi'^T M phi' and potential energy (zero at z = 0) [J].

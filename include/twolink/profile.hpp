@@ -29,5 +29,8 @@ double profile_speed(const SpeedProfile& profile, const std::vector<double>& kno
 /// The profile speed at every knot (vbs_i) given the current knot times.
 std::vector<double> profile_speeds_at_knots(const SpeedProfile& profile,
                                             const std::vector<double>& knot_times);
+/// The same into `speeds` (resized to N), for loops that reuse the buffer.
+void profile_speeds_at_knots(const SpeedProfile& profile, const std::vector<double>& knot_times,
+                             std::vector<double>& speeds);
 
 }  // namespace twolink

@@ -37,13 +37,18 @@ inline constexpr double kZeroSpeed = 1e-12;  // [m/s]
 KnotSpeedError knot_speed_error(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
                                 const std::vector<double>& knot_times,
                                 const SpeedProfile& profile);
+/// The same from knot speeds already known (e.g. a SpeedFitIteration's).
+KnotSpeedError knot_speed_error(std::vector<double> knot_speeds,
+                                const std::vector<double>& knot_times,
+                                const SpeedProfile& profile);
 
 struct SpeedFitIteration {
   int iteration = 0;
   double tf = 0.0;           // [s]
   double error_norm = 0.0;
   double lambda_norm = 0.0;  // sqrt(sum lambda_bar_i^2 / (N-1)), unclamped
-  std::vector<double> knot_times;  // [s]
+  std::vector<double> knot_times;   // [s]
+  std::vector<double> knot_speeds;  // vb_i [m/s] at those times
 };
 
 struct SpeedFitResult {

@@ -70,9 +70,21 @@ class CubicSpline {
 };
 
 /// Knot slopes y'(x_i) of the cubic spline, without building the pieces: the
-/// O(N) tridiagonal solve alone. Used in the speed-fit loop, where only the
-/// slopes at the knots matter.
+/// O(N) tridiagonal solve alone.
 std::vector<double> cubic_spline_slopes(const std::vector<double>& x, const std::vector<double>& y,
                                         BoundaryCondition start, BoundaryCondition end);
+
+/// Reusable scratch space for cubic_spline_slopes on many columns or many calls.
+struct SplineWorkspace {
+  std::vector<double> dx, factor, diag, upper;
+};
+
+/// Knot slopes of several splines that share x and the end condition types: one
+/// spline per column of y (N x k), slopes written to `slopes` (N x k). The
+/// tridiagonal matrix depends on x only, so it is factored once for all columns;
+/// no allocation once `workspace` has grown to N. Used in the speed-fit loop.
+void cubic_spline_slopes(const std::vector<double>& x, const Eigen::Ref<const Eigen::MatrixXd>& y,
+                         BoundaryCondition start, BoundaryCondition end,
+                         Eigen::Ref<Eigen::MatrixXd> slopes, SplineWorkspace& workspace);
 
 }  // namespace twolink
