@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -35,7 +36,19 @@ struct PlanCommand {
   bool quiet = false;
 };
 
+// The flags are checked here, not by CLI11, so their messages read like the
+// configuration's: item and value on one `error:` line.
+void validate_flags(const PlanCommand& cmd) {
+  if (cmd.rate && !std::isfinite(*cmd.rate))
+    throw InputError(fmt::format("--rate must be finite, got {}", *cmd.rate));
+  if (cmd.rate && !(*cmd.rate > 0.0))
+    throw InputError(fmt::format("--rate must be positive, got {}", *cmd.rate));
+  if (cmd.iterations && *cmd.iterations < 0)
+    throw InputError(fmt::format("--iterations must be non-negative, got {}", *cmd.iterations));
+}
+
 int run_plan(const PlanCommand& cmd) {
+  validate_flags(cmd);
   io::Config config = io::load_config_file(cmd.config);
   if (cmd.rate) config.output.rate = *cmd.rate;
   if (cmd.iterations) config.plan.speed_fit.iterations = *cmd.iterations;
@@ -97,11 +110,10 @@ int main(int argc, char** argv) {
   plan->add_option("config", plan_cmd.config, "Configuration file (YAML)")->required();
   plan->add_option("-o,--output", plan_cmd.output, "Output folder (replaced when complete)")
       ->required();
-  plan->add_option("--rate", plan_cmd.rate, "Sampling rate of trajectory.csv [Hz] (overrides output.rate)")
-      ->check(CLI::Range(1e-6, 1e9));
+  plan->add_option("--rate", plan_cmd.rate,
+                   "Sampling rate of trajectory.csv [Hz] (overrides output.rate)");
   plan->add_option("--iterations", plan_cmd.iterations,
-                   "Speed-fit updates (overrides speed_fit.iterations)")
-      ->check(CLI::Range(0, 1000000));
+                   "Speed-fit updates (overrides speed_fit.iterations)");
   plan->add_flag("-q,--quiet", plan_cmd.quiet, "Print nothing on success");
 
   std::string paper_output;
@@ -111,8 +123,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // CLI11 exits with 100+ on parse errors; users expect 2 (pitfalls.md).
-    return app.exit(e) == 0 ? kExitOk : kExitInvalidInput;
+    // --help and --version: CLI11 prints them and they succeed.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    // CLI11 exits with 100+ on parse errors; users expect 2 (pitfalls.md), and
+    // the same single `error:` line as for any other invalid input.
+    std::fprintf(stderr, "error: %s (see twolink --help)\n", e.what());
+    return kExitInvalidInput;
   }
   try {
     if (plan->parsed()) return run_plan(plan_cmd);

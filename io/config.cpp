@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -21,6 +23,13 @@ class Reader {
  public:
   explicit Reader(std::string source) : source_(std::move(source)) {}
 
+  // What a node that is not a scalar holds, for messages.
+  static std::string kind(const YAML::Node& node) {
+    if (node.IsSequence()) return "a list";
+    if (node.IsMap()) return "a mapping";
+    return "no value";
+  }
+
   [[noreturn]] void fail(const YAML::Node& node, const std::string& item,
                          const std::string& what) const {
     std::string where = source_;
@@ -33,11 +42,18 @@ class Reader {
     if (!node.IsMap()) fail(node, item, "must be a mapping of keys to values");
   }
 
-  // A misspelt key must never be silently ignored.
+  // A misspelt or repeated key must never be silently ignored.
   void only_keys(const YAML::Node& node, const std::string& item,
                  const std::set<std::string>& allowed) const {
+    std::set<std::string> seen;
     for (const auto& kv : node) {
-      const auto key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar())
+        fail(kv.first, item.empty() ? "the configuration" : item,
+             "has a key that is " + kind(kv.first) + ", not a name");
+      const auto key = kv.first.Scalar();
+      if (!seen.insert(key).second)
+        fail(kv.first, "key '" + (item.empty() ? key : item + "." + key) + "'",
+             "appears twice");
       if (!allowed.count(key)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -48,7 +64,7 @@ class Reader {
   }
 
   double number(const YAML::Node& node, const std::string& item) const {
-    if (!node.IsScalar()) fail(node, item, "must be a number");
+    if (!node.IsScalar()) fail(node, item, "must be a number, got " + kind(node));
     double value = 0.0;
     if (!YAML::convert<double>::decode(node, value))
       fail(node, item, "must be a number, got '" + node.Scalar() + "'");
@@ -56,7 +72,7 @@ class Reader {
   }
 
   int integer(const YAML::Node& node, const std::string& item) const {
-    if (!node.IsScalar()) fail(node, item, "must be an integer");
+    if (!node.IsScalar()) fail(node, item, "must be an integer, got " + kind(node));
     int value = 0;
     if (!YAML::convert<int>::decode(node, value))
       fail(node, item, "must be an integer, got '" + node.Scalar() + "'");
@@ -64,7 +80,7 @@ class Reader {
   }
 
   std::string text(const YAML::Node& node, const std::string& item) const {
-    if (!node.IsScalar()) fail(node, item, "must be a string");
+    if (!node.IsScalar()) fail(node, item, "must be a string, got " + kind(node));
     return node.Scalar();
   }
 
@@ -243,7 +259,7 @@ Config load_config_file(const std::string& file) {
   if (std::filesystem::is_directory(file, ec))
     throw InputError("config file '" + file + "' is a folder, not a file");
   std::ifstream in(file);
-  if (!in) throw InputError("config file '" + file + "' cannot be read");
+  if (!in) throw InputError("config file '" + file + "' cannot be read: " + std::strerror(errno));
   std::stringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw InputError("config file '" + file + "' cannot be read");

@@ -63,6 +63,12 @@ Plan plan_trajectory(const PlanInput& input) {
 std::vector<double> sample_times(double tf, double rate) {
   detail::require_positive("output.rate", rate);
   detail::require_positive("tf", tf);
+  // A mistyped rate must not ask for billions of samples.
+  constexpr double kMaxSamples = 1e7;
+  if (tf * rate > kMaxSamples)
+    throw InputError("output.rate " + detail::num(rate) + " Hz over tf = " + detail::num(tf) +
+                     " s gives " + detail::num(tf * rate) + " samples, more than " +
+                     detail::num(kMaxSamples));
   // A sample closer to tf than this is tf itself (rate * tf may be whole).
   constexpr double kSameTime = 1e-9;  // [s]
   std::vector<double> t;

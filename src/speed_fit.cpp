@@ -27,38 +27,67 @@ void validate(const SpeedFitOptions& options) {
 
 namespace {
 
-// Tip speeds at the knots for changing knot times. The knot angles never change,
-// so their Jacobians are computed once; each evaluation is then one shared
-// tridiagonal solve for both joints' knot slopes (phi'_i), allocation-free.
+// Tip speeds at the knots for changing knot times: the hot loop of the fit.
+// The knot angles never change, so their Jacobians are computed once. The knot
+// slopes phi'_i come from the clamped splines' tridiagonal system, solved here for
+// both joints in one pass: the same operations, in the same order, as
+// cubic_spline_slopes with zero end slopes (so the same bits), without its
+// generality. tests/test_speed_fit.cpp checks the two agree.
 class KnotSpeedEvaluator {
  public:
   KnotSpeedEvaluator(const ArmParams& arm, const std::vector<Vec2>& knot_angles)
-      : angles_(static_cast<Eigen::Index>(knot_angles.size()), 2),
-        slopes_(static_cast<Eigen::Index>(knot_angles.size()), 2) {
+      : angles_(knot_angles), diag_(knot_angles.size()), upper_(knot_angles.size()),
+        rhs_(knot_angles.size()) {
     jacobians_.reserve(knot_angles.size());
-    for (std::size_t i = 0; i < knot_angles.size(); ++i) {
-      angles_.row(static_cast<Eigen::Index>(i)) = knot_angles[i].transpose();
-      jacobians_.push_back(jacobian(arm, knot_angles[i]));
-    }
+    for (const Vec2& phi : knot_angles) jacobians_.push_back(jacobian(arm, phi));
   }
 
   /// vb_i into `speed` (resized to N).
-  void speeds(const std::vector<double>& knot_times, std::vector<double>& speed) {
-    cubic_spline_slopes(knot_times, angles_, BoundaryCondition::clamped(),
-                        BoundaryCondition::clamped(), slopes_, workspace_);
-    speed.resize(jacobians_.size());
-    for (std::size_t i = 0; i < jacobians_.size(); ++i) {
-      const double v =
-          (jacobians_[i] * slopes_.row(static_cast<Eigen::Index>(i)).transpose()).norm();
+  void speeds(const std::vector<double>& t, std::vector<double>& speed) {
+    const std::size_t m = angles_.size() - 1;  // index of the last knot
+    speed.assign(m + 1, 0.0);                  // rest at both ends: phi'_0 = phi'_m = 0
+    // Row 0 is s_0 = 0: diagonal 1, upper 0, right-hand side 0.
+    double dx_previous = t[1] - t[0];
+    Vec2 chord_previous = (angles_[1] - angles_[0]) / dx_previous;
+    diag_[0] = 1.0;
+    upper_[0] = 0.0;
+    rhs_[0].setZero();
+    for (std::size_t i = 1; i < m; ++i) {
+      const double dx = t[i + 1] - t[i];
+      const Vec2 chord = (angles_[i + 1] - angles_[i]) / dx;
+      const double factor = dx / diag_[i - 1];
+      diag_[i] = 2.0 * (dx_previous + dx) - factor * upper_[i - 1];
+      upper_[i] = dx_previous;
+      rhs_[i] = 3.0 * (dx * chord_previous + dx_previous * chord) - factor * rhs_[i - 1];
+      dx_previous = dx;
+      chord_previous = chord;
+    }
+    // Back substitution from s_m = 0, the tip speed |J_i s_i| on the way.
+    Vec2 next = Vec2::Zero();
+    for (std::size_t i = m; i-- > 1;) {
+      next = (rhs_[i] - upper_[i] * next) / diag_[i];
+      const double v = (jacobians_[i] * next).norm();
       speed[i] = v < kZeroSpeed ? 0.0 : v;
     }
   }
 
  private:
-  Eigen::MatrixXd angles_, slopes_;  // N x 2: one column per joint
+  std::vector<Vec2> angles_;
   std::vector<Mat2> jacobians_;
-  SplineWorkspace workspace_;
+  std::vector<double> diag_, upper_;  // the eliminated tridiagonal matrix
+  std::vector<Vec2> rhs_;             // eliminated right-hand sides, both joints
 };
+
+}  // namespace
+
+std::vector<double> knot_tip_speeds(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
+                                    const std::vector<double>& knot_times) {
+  std::vector<double> speed;
+  KnotSpeedEvaluator(arm, knot_angles).speeds(knot_times, speed);
+  return speed;
+}
+
+namespace {
 
 // E_i into `error`; returns error_norm. Profile speeds below kZeroSpeed are zeroed.
 double relative_errors(const std::vector<double>& speed, std::vector<double>& profile_speed,
@@ -80,9 +109,7 @@ double relative_errors(const std::vector<double>& speed, std::vector<double>& pr
 KnotSpeedError knot_speed_error(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
                                 const std::vector<double>& knot_times,
                                 const SpeedProfile& profile) {
-  std::vector<double> speed;
-  KnotSpeedEvaluator(arm, knot_angles).speeds(knot_times, speed);
-  return knot_speed_error(std::move(speed), knot_times, profile);
+  return knot_speed_error(knot_tip_speeds(arm, knot_angles, knot_times), knot_times, profile);
 }
 
 KnotSpeedError knot_speed_error(std::vector<double> knot_speeds,

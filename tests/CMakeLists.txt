@@ -6,7 +6,7 @@ include(GoogleTest)
 
 # One executable per test file; ctest lists every GoogleTest case.
 function(twolink_add_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
+  add_executable(${name} ${name}.cpp rc_default_seed.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE twolink::twolink GTest::gtest GTest::gmock GTest::gtest_main
                         rapidcheck_gtest rapidcheck)
   target_compile_definitions(${name} PRIVATE

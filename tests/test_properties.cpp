@@ -8,16 +8,11 @@
 
 #include <cfenv>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 
 namespace {
 
 using namespace twolink;
-
-// A fixed default seed keeps CI reproducible; RC_PARAMS given by the caller wins.
-// rapidcheck reads RC_PARAMS lazily, on the first property, after this runs.
-const bool kDefaultSeed = [] { return setenv("RC_PARAMS", "seed=20261213", 0) == 0; }();
 
 // Turns a NaN or a division by zero into SIGFPE while a property runs, so a
 // silent NaN anywhere in the pipeline fails the test (pitfalls.md).

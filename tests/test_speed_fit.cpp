@@ -148,3 +148,25 @@ TEST(SpeedFit, OptionsValidation) {
 }
 
 }  // namespace
+
+namespace {
+
+// The fit's own two-joint solver must agree with the general spline to the bit.
+TEST(SpeedFit, KnotSpeedsEqualTheGeneralSpline) {
+  const twolink::ArmParams arm;
+  std::vector<twolink::Vec2> phi;
+  std::vector<double> t{0.0};
+  for (int i = 0; i < 17; ++i) {
+    phi.emplace_back(0.3 * std::sin(0.7 * i), 1.0 + 0.4 * std::cos(0.5 * i));
+    if (i > 0) t.push_back(t.back() + 0.2 + 0.1 * (i % 3));
+  }
+  const twolink::JointTrajectory traj(t, phi);
+  const auto speeds = twolink::knot_tip_speeds(arm, phi, t);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const twolink::Vec2 dphi{traj.joint(0).knot_slopes()[i], traj.joint(1).knot_slopes()[i]};
+    const double expected = twolink::tip_velocity(arm, phi[i], dphi).norm();
+    EXPECT_EQ(speeds[i], expected < twolink::kZeroSpeed ? 0.0 : expected) << "knot " << i + 1;
+  }
+}
+
+}  // namespace

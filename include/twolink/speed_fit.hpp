@@ -33,6 +33,11 @@ struct KnotSpeedError {
 /// Speeds below this count as exactly zero (the clamped ends are 0 analytically).
 inline constexpr double kZeroSpeed = 1e-12;  // [m/s]
 
+/// Tip speeds vb_i = |J(phi_i) phi'_i| at the knots of the clamped splines through
+/// knot_angles at knot_times; below kZeroSpeed they are 0.
+std::vector<double> knot_tip_speeds(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
+                                    const std::vector<double>& knot_times);
+
 /// Evaluates the knot speeds of the clamped spline through knot_angles at knot_times.
 KnotSpeedError knot_speed_error(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
                                 const std::vector<double>& knot_times,
