@@ -153,7 +153,11 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, BoundaryC
   check_data(x_, y_);
   detail::require_finite("spline start condition value", start.value);
   detail::require_finite("spline end condition value", end.value);
-  slopes_ = cubic_spline_slopes(x_, y_, start, end);
+  slopes_.resize(x_.size());
+  SplineWorkspace workspace;
+  const auto count = static_cast<Eigen::Index>(x_.size());
+  cubic_spline_slopes(x_, Eigen::Map<const Eigen::VectorXd>(y_.data(), count), start, end,
+                      Eigen::Map<Eigen::VectorXd>(slopes_.data(), count), workspace);
   const std::size_t pieces = x_.size() - 1;
   c_.resize(pieces);
   for (std::size_t i = 0; i < pieces; ++i) {
@@ -192,39 +196,49 @@ std::vector<double> CubicSpline::operator()(const std::vector<double>& x, int de
   return out;
 }
 
-std::vector<PieceExtrema> CubicSpline::derivative_extrema(int order) const {
+PieceExtrema CubicSpline::piece_derivative_extrema(std::size_t i, int order) const {
+  const auto& c = c_[i];
+  const double h = x_[i + 1] - x_[i];
+  if (order == 2) {
+    // phi'' is linear on the piece: its extremes are at the ends.
+    const double a = 2.0 * c[1], b = 6.0 * c[0] * h + 2.0 * c[1];
+    return {std::min(a, b), std::max(a, b)};
+  }
+  // phi' is quadratic: the ends, and the vertex where it lies inside the piece.
+  const auto d1 = [&](double u) { return (3.0 * c[0] * u + 2.0 * c[1]) * u + c[2]; };
+  double lo = std::min(d1(0.0), d1(h)), hi = std::max(d1(0.0), d1(h));
+  if (c[0] != 0.0) {
+    const double vertex = -c[1] / (3.0 * c[0]);
+    if (vertex > 0.0 && vertex < h) {
+      lo = std::min(lo, d1(vertex));
+      hi = std::max(hi, d1(vertex));
+    }
+  }
+  return {lo, hi};
+}
+
+namespace {
+void check_extrema_order(int order) {
   if (order != 1 && order != 2)
     throw InputError("spline: extrema are for derivative order 1 or 2, got " +
                      std::to_string(order));
+}
+}  // namespace
+
+std::vector<PieceExtrema> CubicSpline::derivative_extrema(int order) const {
+  check_extrema_order(order);
   std::vector<PieceExtrema> out(c_.size());
-  for (std::size_t i = 0; i < c_.size(); ++i) {
-    const auto& c = c_[i];
-    const double h = x_[i + 1] - x_[i];
-    if (order == 2) {
-      // phi'' is linear on the piece: its extremes are at the ends.
-      const double a = 2.0 * c[1], b = 6.0 * c[0] * h + 2.0 * c[1];
-      out[i] = {std::min(a, b), std::max(a, b)};
-      continue;
-    }
-    // phi' is quadratic: the ends, and the vertex where it lies inside the piece.
-    const auto d1 = [&](double u) { return (3.0 * c[0] * u + 2.0 * c[1]) * u + c[2]; };
-    double lo = std::min(d1(0.0), d1(h)), hi = std::max(d1(0.0), d1(h));
-    if (c[0] != 0.0) {
-      const double vertex = -c[1] / (3.0 * c[0]);
-      if (vertex > 0.0 && vertex < h) {
-        lo = std::min(lo, d1(vertex));
-        hi = std::max(hi, d1(vertex));
-      }
-    }
-    out[i] = {lo, hi};
-  }
+  for (std::size_t i = 0; i < c_.size(); ++i) out[i] = piece_derivative_extrema(i, order);
   return out;
 }
 
 double CubicSpline::max_abs_derivative(int order) const {
+  check_extrema_order(order);
   double peak = 0.0;
-  for (const auto& e : derivative_extrema(order))
+  for (std::size_t i = 0; i < c_.size(); ++i) {
+    const PieceExtrema e = piece_derivative_extrema(i, order);
     peak = std::max({peak, std::abs(e.min), std::abs(e.max)});
+  }
   return peak;
 }
 

@@ -65,6 +65,8 @@ class CubicSpline {
   std::size_t piece_of(double x) const;
 
  private:
+  PieceExtrema piece_derivative_extrema(std::size_t piece, int order) const;
+
   std::vector<double> x_, y_, slopes_;
   std::vector<std::array<double, 4>> c_;
 };
