@@ -4,6 +4,7 @@
 #include <twolink/arm.hpp>
 #include <twolink/dynamics.hpp>
 #include <twolink/limits.hpp>
+#include <twolink/optimal.hpp>
 #include <twolink/path.hpp>
 #include <twolink/plan.hpp>
 #include <twolink/profile.hpp>
