@@ -78,6 +78,7 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS)
     io/plan_writer.cpp
     io/atomic_dir.cpp
     io/paper_example.cpp
+    io/method_comparison.cpp
     io/figures.cpp
     io/figure_data.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/paper_example_data.cpp)

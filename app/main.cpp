@@ -52,6 +52,19 @@ int run_plan(const PlanCommand& cmd) {
   io::Config config = io::load_config_file(cmd.config);
   if (cmd.rate) config.output.rate = *cmd.rate;
   if (cmd.iterations) config.plan.speed_fit.iterations = *cmd.iterations;
+  if (config.method == io::Method::optimal) {
+    const OptimalPlan plan = plan_optimal(config.plan);
+    const auto samples = sample(plan, config.output.rate);
+    io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
+      io::write_plan_files(dir, plan, samples, config.output.rate);
+    });
+    if (!cmd.quiet) {
+      app::print_plan_summary(stdout, plan);
+      std::printf("  wrote %s/{summary.json,trajectory.csv,knots.csv,iterations.csv,waypoints.csv}\n",
+                  cmd.output.c_str());
+    }
+    return kExitOk;
+  }
   const Plan plan = plan_trajectory(config.plan);
   const auto samples = sample(plan, config.output.rate);
   io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
@@ -79,6 +92,10 @@ int run_paper(const std::string& output) {
     auto samples = sample(plan, config.output.rate);
     runs.push_back({n, std::move(config), std::move(plan), std::move(samples)});
   }
+  // Beyond the paper: the time-optimal method on the same example.
+  const io::Config optimal_config = io::paper_example_config(61);
+  const OptimalPlan optimal = plan_optimal(optimal_config.plan);
+  const auto optimal_samples = sample(optimal, optimal_config.output.rate);
   if (!output.empty())
     io::write_directory_atomically(output, [&](const std::filesystem::path& dir) {
       for (const auto& r : runs) {
@@ -86,6 +103,9 @@ int run_paper(const std::string& output) {
         std::filesystem::create_directory(sub);
         io::write_plan_files(sub, r.plan, r.samples, r.config.output.rate);
       }
+      std::filesystem::create_directory(dir / "optimal-61");
+      io::write_plan_files(dir / "optimal-61", optimal, optimal_samples,
+                           optimal_config.output.rate);
     });
   for (const auto& r : runs) {
     std::printf("\n");
@@ -94,7 +114,10 @@ int run_paper(const std::string& output) {
   }
   std::printf("\nThe path is a reconstruction (the paper shows it only as a figure); see "
               "README.\n");
-  if (!output.empty()) std::printf("wrote %s/paper-61, %s/paper-121\n", output.c_str(), output.c_str());
+  app::print_method_comparisons(stdout);
+  if (!output.empty())
+    std::printf("wrote %s/paper-61, %s/paper-121, %s/optimal-61\n", output.c_str(),
+                output.c_str(), output.c_str());
   return kExitOk;
 }
 

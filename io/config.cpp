@@ -164,13 +164,14 @@ std::vector<Vec2> read_path(const Reader& r, const YAML::Node& node, const std::
 
 JointLimits read_limits(const Reader& r, const YAML::Node& node) {
   r.require_map(node, "limits");
-  r.only_keys(node, "limits", {"velocity", "acceleration"});
+  r.only_keys(node, "limits", {"velocity", "acceleration", "torque"});
   if (!node["velocity"]) r.fail(node, "limits", "needs the key 'velocity' ([VL1, VL2] rad/s)");
   if (!node["acceleration"])
     r.fail(node, "limits", "needs the key 'acceleration' ([AL1, AL2] rad/s^2)");
   JointLimits limits;
   limits.velocity = r.vec2(node["velocity"], "limits.velocity");
   limits.acceleration = r.vec2(node["acceleration"], "limits.acceleration");
+  if (node["torque"]) limits.torque = r.vec2(node["torque"], "limits.torque");
   return limits;
 }
 
@@ -217,10 +218,16 @@ Config parse_config(const std::string& text, const std::string& source,
   }
   const Reader r(source);
   if (!root.IsMap()) r.fail(root, "the configuration", "must be a mapping of keys to values");
-  r.only_keys(root, "", {"arm", "elbow", "path", "tf", "limits", "linear_scaling",
+  r.only_keys(root, "", {"method", "arm", "elbow", "path", "tf", "limits", "linear_scaling",
                          "speed_profile", "speed_fit", "output"});
   Config c;
   auto& p = c.plan;
+  if (const auto method = root["method"]) {
+    const auto m = r.text(method, "method");
+    if (m == "paper") c.method = Method::paper;
+    else if (m == "optimal") c.method = Method::optimal;
+    else r.fail(method, "method", "must be 'paper' or 'optimal', got '" + m + "'");
+  }
   if (root["arm"]) p.arm = read_arm(r, root["arm"]);
   if (const auto elbow = root["elbow"]) {
     const auto e = r.text(elbow, "elbow");

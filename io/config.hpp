@@ -13,7 +13,14 @@ struct OutputOptions {
   double rate = 100.0;  // [Hz] sampling rate of trajectory.csv
 };
 
+/// Which planner runs the configuration.
+enum class Method {
+  paper,    // the paper's two phases: linear scaling, then the speed fit (default)
+  optimal,  // time-optimal along the fixed path (include/twolink/optimal.hpp)
+};
+
 struct Config {
+  Method method = Method::paper;
   PlanInput plan;
   OutputOptions output;
 };

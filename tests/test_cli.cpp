@@ -842,3 +842,85 @@ TEST_F(Cli, Help) {
 }
 
 }  // namespace
+
+// ---- method: optimal (issue 4) ---------------------------------------------
+
+namespace {
+
+const std::string kTorqueLimits =
+    "limits: {velocity: [0.35, 0.5], acceleration: [0.4, 0.8], torque: [200, 100]}\n";
+
+TEST_F(Cli, OptimalMethodWritesThePlanFolderAndWaypoints) {
+  const Result r = plan(config("method: optimal\n" + kValid + kProfile));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "twolink plan (optimal)"));
+  const json s = read_json(out() / "summary.json");
+  EXPECT_EQ(s["method"], "optimal");
+  EXPECT_TRUE(s["linear_scaling"].is_null());
+  EXPECT_TRUE(s["speed_fit"].is_null());
+  EXPECT_TRUE(s["final"]["limits_ok"].get<bool>());
+  const double tf = s["final"]["tf"].get<double>();
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_LE(s["final"]["max_velocity"][j].get<double>(), s["limits"]["velocity"][j].get<double>() * 1.001);
+    EXPECT_LE(s["final"]["max_acceleration"][j].get<double>(),
+              s["limits"]["acceleration"][j].get<double>() * 1.001);
+  }
+  // The profile is followed at the knots: the error norm is round-off.
+  EXPECT_LT(s["final"]["error_norm"].get<double>(), 1e-6);
+  const Csv trajectory = read_csv(out() / "trajectory.csv");
+  EXPECT_EQ(trajectory.header, kTrajectoryHeader);
+  expect_sample_times(trajectory, 100.0, tf);
+  const Csv knots = read_csv(out() / "knots.csv");
+  ASSERT_EQ(knots.rows.size(), 3u);
+  EXPECT_EQ(to_double(knots.text(2, "t")), tf);
+  const Csv waypoints = read_csv(out() / "waypoints.csv");
+  EXPECT_EQ(waypoints.header, "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2");
+  ASSERT_GE(waypoints.rows.size(), 3u);
+  EXPECT_EQ(to_double(waypoints.text(0, "t")), 0.0);
+  EXPECT_DOUBLE_EQ(to_double(waypoints.text(waypoints.rows.size() - 1, "t")), tf);
+  EXPECT_EQ(to_double(waypoints.text(0, "dphi1")), 0.0);  // starts at rest
+  EXPECT_EQ(read_text(out() / "iterations.csv"), kIterationsHeader + "\n");
+}
+
+TEST_F(Cli, OptimalMethodKeepsTorqueLimits) {
+  ASSERT_EQ(plan(config("method: optimal\n" + kPath + kTorqueLimits)).code, 0);
+  const json s = read_json(out() / "summary.json");
+  EXPECT_EQ(s["limits"]["torque"][0].get<double>(), 200.0);
+  for (int j = 0; j < 2; ++j)
+    EXPECT_LE(s["final"]["max_torque"][j].get<double>(), s["limits"]["torque"][j].get<double>() * 1.001);
+  // The torques in trajectory.csv, from inverse dynamics, stay within them too.
+  const Csv trajectory = read_csv(out() / "trajectory.csv");
+  for (std::size_t k = 0; k < trajectory.rows.size(); ++k) {
+    EXPECT_LE(std::abs(to_double(trajectory.text(k, "tau1"))), 200.0 * 1.001) << "row " << k;
+    EXPECT_LE(std::abs(to_double(trajectory.text(k, "tau2"))), 100.0 * 1.001) << "row " << k;
+  }
+}
+
+TEST_F(Cli, PaperMethodReportsTorqueLimitsItDoesNotUse) {
+  ASSERT_EQ(plan(config(kPath + kTorqueLimits)).code, 0);
+  const json s = read_json(out() / "summary.json");
+  EXPECT_EQ(s["method"], "paper");
+  EXPECT_TRUE(s["final"]["torque_limits_ok"].get<bool>());
+}
+
+TEST_F(Cli, OptimalMethodBadInput) {
+  expect_invalid_config("method: fastest\n" + kValid, {"method", "'paper' or 'optimal'", "'fastest'"});
+  expect_invalid_config(kPath + "limits: {velocity: [0.35, 0.5], acceleration: [0.4, 0.8], torque: [0, 10]}\n",
+                        {"limits.torque[0]", "must be positive", "got 0"});
+  // Gravity alone needs more than 1 N m at the first knot: no motion is possible.
+  expect_invalid_config("method: optimal\n" + kPath +
+                            "limits: {velocity: [0.35, 0.5], acceleration: [0.4, 0.8], torque: [1, 1]}\n",
+                        {"torque"});
+}
+
+TEST_F(Cli, PaperCommandComparesTheMethods) {
+  const Result r = run({"paper", "-o", "out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* part : {"paper vs optimal", "Path H, N = 61", "lower bound 7.2016 s",
+                           "planning time [us]", "out/optimal-61"})
+    EXPECT_TRUE(contains(r.out, part)) << "stdout lacks '" << part << "'";
+  EXPECT_EQ(read_json(out() / "optimal-61" / "summary.json")["method"], "optimal");
+  EXPECT_TRUE(fs::is_regular_file(out() / "optimal-61" / "waypoints.csv"));
+}
+
+}  // namespace
