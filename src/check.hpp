@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 
 namespace twolink::detail {
 
@@ -17,18 +18,29 @@ inline std::string num(double value) {
   return buffer;
 }
 
-inline void require_finite(const std::string& item, double value) {
-  if (!std::isfinite(value)) throw InputError(item + " must be finite, got " + num(value));
+/// An item's name for a message: a string, or a callable that builds it, so a
+/// check that passes (the usual case, in loops too) builds no string at all.
+template <class Item>
+std::string name_of(const Item& item) {
+  if constexpr (std::is_invocable_v<const Item&>) return item();
+  else return std::string(item);
 }
 
-inline void require_positive(const std::string& item, double value) {
-  require_finite(item, value);
-  if (!(value > 0.0)) throw InputError(item + " must be positive, got " + num(value));
+template <class Item>
+void require_finite(const Item& item, double value) {
+  if (!std::isfinite(value)) throw InputError(name_of(item) + " must be finite, got " + num(value));
 }
 
-inline void require_non_negative(const std::string& item, double value) {
+template <class Item>
+void require_positive(const Item& item, double value) {
   require_finite(item, value);
-  if (value < 0.0) throw InputError(item + " must be non-negative, got " + num(value));
+  if (!(value > 0.0)) throw InputError(name_of(item) + " must be positive, got " + num(value));
+}
+
+template <class Item>
+void require_non_negative(const Item& item, double value) {
+  require_finite(item, value);
+  if (value < 0.0) throw InputError(name_of(item) + " must be non-negative, got " + num(value));
 }
 
 }  // namespace twolink::detail

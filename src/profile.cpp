@@ -20,20 +20,21 @@ void validate(const SpeedProfile& profile, std::size_t knot_count) {
     throw InputError("speed_profile: must end at the last knot " + n + ", ends at knot " +
                      std::to_string(bp.back().knot));
   for (std::size_t i = 0; i < bp.size(); ++i) {
-    const std::string item = "speed_profile[" + std::to_string(i) + "] (knot " +
-                             std::to_string(bp[i].knot) + ")";
+    const auto item = [&] {  // built only for a message
+      return "speed_profile[" + std::to_string(i) + "] (knot " + std::to_string(bp[i].knot) + ")";
+    };
     if (i > 0 && bp[i].knot <= bp[i - 1].knot)
-      throw InputError(item + ": knot numbers must strictly increase, but " +
+      throw InputError(item() + ": knot numbers must strictly increase, but " +
                        std::to_string(bp[i].knot) + " follows " + std::to_string(bp[i - 1].knot));
-    detail::require_finite(item + " speed", bp[i].speed);
+    detail::require_finite([&] { return item() + " speed"; }, bp[i].speed);
     if (bp[i].speed < 0.0)
-      throw InputError(item + " speed must be non-negative, got " + detail::num(bp[i].speed));
+      throw InputError(item() + " speed must be non-negative, got " + detail::num(bp[i].speed));
     const bool end = i == 0 || i + 1 == bp.size();
     if (end && bp[i].speed != 0.0)
-      throw InputError(item + " speed must be 0 (the arm starts and ends at rest), got " +
+      throw InputError(item() + " speed must be 0 (the arm starts and ends at rest), got " +
                        detail::num(bp[i].speed));
     if (!end && bp[i].speed == 0.0)
-      throw InputError(item + " speed is 0 inside the path: the motion would never arrive");
+      throw InputError(item() + " speed is 0 inside the path: the motion would never arrive");
   }
 }
 

@@ -9,10 +9,14 @@ namespace twolink {
 
 void validate(const JointLimits& limits) {
   for (int j = 0; j < 2; ++j) {
-    const std::string joint = "[" + std::to_string(j) + "] (joint " + std::to_string(j + 1) + ")";
-    detail::require_positive("limits.velocity" + joint, limits.velocity[j]);
-    detail::require_positive("limits.acceleration" + joint, limits.acceleration[j]);
-    if (limits.torque) detail::require_positive("limits.torque" + joint, (*limits.torque)[j]);
+    const auto item = [j](const char* limit) {  // built only for a message
+      return [j, limit] {
+        return std::string(limit) + "[" + std::to_string(j) + "] (joint " + std::to_string(j + 1) + ")";
+      };
+    };
+    detail::require_positive(item("limits.velocity"), limits.velocity[j]);
+    detail::require_positive(item("limits.acceleration"), limits.acceleration[j]);
+    if (limits.torque) detail::require_positive(item("limits.torque"), (*limits.torque)[j]);
   }
 }
 

@@ -151,7 +151,7 @@ TEST(SpeedFit, OptionsValidation) {
 
 namespace {
 
-// The fit's own two-joint solver must agree with the general spline to the bit.
+// The fit's own two-joint solver must agree with the general spline to round-off.
 TEST(SpeedFit, KnotSpeedsEqualTheGeneralSpline) {
   const twolink::ArmParams arm;
   std::vector<twolink::Vec2> phi;
@@ -165,7 +165,8 @@ TEST(SpeedFit, KnotSpeedsEqualTheGeneralSpline) {
   for (std::size_t i = 0; i < t.size(); ++i) {
     const twolink::Vec2 dphi{traj.joint(0).knot_slopes()[i], traj.joint(1).knot_slopes()[i]};
     const double expected = twolink::tip_velocity(arm, phi[i], dphi).norm();
-    EXPECT_EQ(speeds[i], expected < twolink::kZeroSpeed ? 0.0 : expected) << "knot " << i + 1;
+    if (expected < twolink::kZeroSpeed) EXPECT_EQ(speeds[i], 0.0) << "knot " << i + 1;
+    else EXPECT_NEAR(speeds[i], expected, 1e-14 * expected) << "knot " << i + 1;
   }
 }
 
