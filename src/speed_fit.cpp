@@ -29,77 +29,48 @@ namespace {
 
 // Tip speeds at the knots for changing knot times: the hot loop of the fit.
 // The knot angles never change, so their Jacobians are computed once. The knot
-// slopes phi'_i come from the clamped splines' tridiagonal system (the equations
-// of cubic_spline_slopes with zero end slopes; tests/test_speed_fit.cpp checks the
-// two agree to round-off), solved for both joints at once. Each elimination step
-// waits for a division, so the solve is bound by division latency, not by the
-// arithmetic. A twisted factorization (eliminate from both ends towards the
-// middle knot, then substitute outwards) runs two independent chains of half the
-// length side by side, which the processor overlaps.
+// slopes phi'_i come from the clamped splines' tridiagonal system, solved here for
+// both joints in one pass: the equations of cubic_spline_slopes with zero end
+// slopes, without its generality (tests/test_speed_fit.cpp checks the two agree
+// to round-off).
 class KnotSpeedEvaluator {
  public:
   KnotSpeedEvaluator(const ArmParams& arm, const std::vector<Vec2>& knot_angles)
-      : angles_(knot_angles) {
-    const std::size_t n = knot_angles.size();
-    jacobians_.reserve(n);
+      : angles_(knot_angles), diag_(knot_angles.size()), inverse_diag_(knot_angles.size()),
+        upper_(knot_angles.size()),
+        rhs_(knot_angles.size()) {
+    jacobians_.reserve(knot_angles.size());
     for (const Vec2& phi : knot_angles) jacobians_.push_back(jacobian(arm, phi));
-    for (auto* v : {&dx_, &diag_, &down_diag_, &up_diag_, &down_inverse_, &up_inverse_}) v->resize(n);
-    for (auto* v : {&rhs_, &down_rhs_, &up_rhs_, &slope_}) v->resize(n);
   }
 
   /// vb_i into `speed` (resized to N).
   void speeds(const std::vector<double>& t, std::vector<double>& speed) {
     const std::size_t m = angles_.size() - 1;  // index of the last knot
     speed.assign(m + 1, 0.0);                  // rest at both ends: phi'_0 = phi'_m = 0
-    if (m < 2) return;                         // no interior knot
-    // Interior rows i = 1..m-1 (s_0 = s_m = 0):
-    //   dx_i s_{i-1} + 2 (dx_{i-1} + dx_i) s_i + dx_{i-1} s_{i+1} = rhs_i.
-    for (std::size_t i = 0; i < m; ++i) dx_[i] = t[i + 1] - t[i];
-    Vec2 chord_previous = (angles_[1] - angles_[0]) / dx_[0];
+    // Row 0 is s_0 = 0: diagonal 1, upper 0, right-hand side 0.
+    // Divisions dominate this loop: each step takes two reciprocals and multiplies.
+    double dx_previous = t[1] - t[0];
+    Vec2 chord_previous = (angles_[1] - angles_[0]) / dx_previous;
+    diag_[0] = 1.0;
+    inverse_diag_[0] = 1.0;
+    upper_[0] = 0.0;
+    rhs_[0].setZero();
     for (std::size_t i = 1; i < m; ++i) {
-      const Vec2 chord = (angles_[i + 1] - angles_[i]) / dx_[i];
-      diag_[i] = 2.0 * (dx_[i - 1] + dx_[i]);
-      rhs_[i] = 3.0 * (dx_[i] * chord_previous + dx_[i - 1] * chord);
+      const double dx = t[i + 1] - t[i];
+      const Vec2 chord = (angles_[i + 1] - angles_[i]) * (1.0 / dx);
+      const double factor = dx * inverse_diag_[i - 1];
+      diag_[i] = 2.0 * (dx_previous + dx) - factor * upper_[i - 1];
+      inverse_diag_[i] = 1.0 / diag_[i];
+      upper_[i] = dx_previous;
+      rhs_[i] = 3.0 * (dx * chord_previous + dx_previous * chord) - factor * rhs_[i - 1];
+      dx_previous = dx;
       chord_previous = chord;
     }
-    // Eliminate downwards over rows 1..k and upwards over rows m-1..k, interleaved.
-    const std::size_t k = 1 + (m - 2) / 2;  // the middle row, 1 <= k <= m-1
-    down_diag_[1] = diag_[1];
-    down_rhs_[1] = rhs_[1];
-    up_diag_[m - 1] = diag_[m - 1];
-    up_rhs_[m - 1] = rhs_[m - 1];
-    const std::size_t down_steps = k - 1, up_steps = m - 1 - k;
-    for (std::size_t j = 0; j < std::max(down_steps, up_steps); ++j) {
-      if (j < down_steps) {
-        const std::size_t i = 2 + j;
-        const double w = dx_[i] / down_diag_[i - 1];
-        down_diag_[i] = diag_[i] - w * dx_[i - 2];
-        down_rhs_[i] = rhs_[i] - w * down_rhs_[i - 1];
-      }
-      if (j < up_steps) {
-        const std::size_t i = m - 2 - j;
-        const double w = dx_[i - 1] / up_diag_[i + 1];
-        up_diag_[i] = diag_[i] - w * dx_[i + 1];
-        up_rhs_[i] = rhs_[i] - w * up_rhs_[i + 1];
-      }
-    }
-    // Reciprocals off the chains, so the substitutions multiply.
-    for (std::size_t i = 1; i <= k; ++i) down_inverse_[i] = 1.0 / down_diag_[i];
-    for (std::size_t i = k; i < m; ++i) up_inverse_[i] = 1.0 / up_diag_[i];
-    // Row k sees both eliminations; then substitute outwards, interleaved.
-    slope_[k] = (down_rhs_[k] + up_rhs_[k] - rhs_[k]) / (down_diag_[k] + up_diag_[k] - diag_[k]);
-    for (std::size_t j = 1; j <= std::max(down_steps, up_steps); ++j) {
-      if (j <= down_steps) {
-        const std::size_t i = k - j;
-        slope_[i] = (down_rhs_[i] - dx_[i - 1] * slope_[i + 1]) * down_inverse_[i];
-      }
-      if (j <= up_steps) {
-        const std::size_t i = k + j;
-        slope_[i] = (up_rhs_[i] - dx_[i] * slope_[i - 1]) * up_inverse_[i];
-      }
-    }
-    for (std::size_t i = 1; i < m; ++i) {
-      const double v = (jacobians_[i] * slope_[i]).norm();
+    // Back substitution from s_m = 0, the tip speed |J_i s_i| on the way.
+    Vec2 next = Vec2::Zero();
+    for (std::size_t i = m; i-- > 1;) {
+      next = (rhs_[i] - upper_[i] * next) * inverse_diag_[i];
+      const double v = (jacobians_[i] * next).norm();
       speed[i] = v < kZeroSpeed ? 0.0 : v;
     }
   }
@@ -107,9 +78,8 @@ class KnotSpeedEvaluator {
  private:
   std::vector<Vec2> angles_;
   std::vector<Mat2> jacobians_;
-  // One set of buffers for every call: the loop allocates nothing.
-  std::vector<double> dx_, diag_, down_diag_, up_diag_, down_inverse_, up_inverse_;
-  std::vector<Vec2> rhs_, down_rhs_, up_rhs_, slope_;  // both joints
+  std::vector<double> diag_, inverse_diag_, upper_;  // the eliminated tridiagonal matrix
+  std::vector<Vec2> rhs_;             // eliminated right-hand sides, both joints
 };
 
 }  // namespace

@@ -154,7 +154,7 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, BoundaryC
   detail::require_finite("spline start condition value", start.value);
   detail::require_finite("spline end condition value", end.value);
   slopes_.resize(x_.size());
-  SplineWorkspace workspace;
+  thread_local SplineWorkspace workspace;  // reused: plans build many splines
   const auto count = static_cast<Eigen::Index>(x_.size());
   cubic_spline_slopes(x_, Eigen::Map<const Eigen::VectorXd>(y_.data(), count), start, end,
                       Eigen::Map<Eigen::VectorXd>(slopes_.data(), count), workspace);
