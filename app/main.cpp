@@ -4,6 +4,7 @@
 // Exit codes: 0 success, 2 invalid input, 1 anything else.
 #include "atomic_dir.hpp"
 #include "config.hpp"
+#include "figures.hpp"
 #include "paper_example.hpp"
 #include "plan_writer.hpp"
 #include "report.hpp"
@@ -34,6 +35,7 @@ struct PlanCommand {
   std::optional<double> rate;
   std::optional<int> iterations;
   bool quiet = false;
+  bool plot = false;
 };
 
 // The flags are checked here, not by CLI11, so their messages read like the
@@ -52,16 +54,20 @@ int run_plan(const PlanCommand& cmd) {
   io::Config config = io::load_config_file(cmd.config);
   if (cmd.rate) config.output.rate = *cmd.rate;
   if (cmd.iterations) config.plan.speed_fit.iterations = *cmd.iterations;
+  if (cmd.plot && !io::find_gnuplot())  // before any work, so nothing is written
+    throw InputError("--plot needs gnuplot, which is not on PATH: install gnuplot-nox");
   if (config.method == io::Method::optimal) {
     const OptimalPlan plan = plan_optimal(config.plan);
     const auto samples = sample(plan, config.output.rate);
     io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
       io::write_plan_files(dir, plan, samples, config.output.rate);
+      if (cmd.plot) io::plot_plan_folder(dir);
     });
     if (!cmd.quiet) {
       app::print_plan_summary(stdout, plan);
-      std::printf("  wrote %s/{summary.json,trajectory.csv,knots.csv,iterations.csv,waypoints.csv}\n",
-                  cmd.output.c_str());
+      std::printf("  wrote %s/{summary.json,plan.json,trajectory.csv,initial_trajectory.csv,knots.csv,"
+                  "iterations.csv,iteration_knots.csv,waypoints.csv}%s\n",
+                  cmd.output.c_str(), cmd.plot ? " and figures/" : "");
     }
     return kExitOk;
   }
@@ -69,16 +75,30 @@ int run_plan(const PlanCommand& cmd) {
   const auto samples = sample(plan, config.output.rate);
   io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
     io::write_plan_files(dir, plan, samples, config.output.rate);
+    if (cmd.plot) io::plot_plan_folder(dir);
   });
   if (!cmd.quiet) {
     print_plan_summary(stdout, plan, samples);
-    std::printf("  wrote %s/{summary.json,trajectory.csv,knots.csv,iterations.csv}\n",
-                cmd.output.c_str());
+    std::printf("  wrote %s/{summary.json,plan.json,trajectory.csv,initial_trajectory.csv,knots.csv,"
+                "iterations.csv,iteration_knots.csv}%s\n",
+                cmd.output.c_str(), cmd.plot ? " and figures/" : "");
   }
   return kExitOk;
 }
 
-int run_paper(const std::string& output) {
+int run_plot(const std::string& dir) {
+  const auto result = io::plot_plan_folder(dir);
+  for (const auto& w : result.warnings) std::fprintf(stderr, "gnuplot: %s", w.c_str());
+  for (const auto& s : result.skipped) std::printf("  skipped %s\n", s.c_str());
+  std::printf("wrote %s/figures (%zu files)\n", dir.c_str(), result.files.size());
+  return kExitOk;
+}
+
+int run_paper(const std::string& output, bool no_plot) {
+  // Planning never needs gnuplot: without it the figures are skipped with a note.
+  const bool draw = !output.empty() && !no_plot && io::find_gnuplot().has_value();
+  if (!output.empty() && !no_plot && !draw)
+    std::fprintf(stderr, "note: gnuplot not found, figures skipped (install gnuplot-nox)\n");
   struct Run {
     int knots;
     io::Config config;
@@ -106,6 +126,10 @@ int run_paper(const std::string& output) {
       std::filesystem::create_directory(dir / "optimal-61");
       io::write_plan_files(dir / "optimal-61", optimal, optimal_samples,
                            optimal_config.output.rate);
+      if (draw) {
+        io::plot_paper_comparison(dir);
+        io::plot_plan_folder(dir / "optimal-61");
+      }
     });
   for (const auto& r : runs) {
     std::printf("\n");
@@ -116,8 +140,8 @@ int run_paper(const std::string& output) {
               "README.\n");
   app::print_method_comparisons(stdout);
   if (!output.empty())
-    std::printf("wrote %s/paper-61, %s/paper-121, %s/optimal-61\n", output.c_str(),
-                output.c_str(), output.c_str());
+    std::printf("wrote %s/paper-61, %s/paper-121, %s/optimal-61%s\n", output.c_str(),
+                output.c_str(), output.c_str(), draw ? ", report.md and the figures" : "");
   return kExitOk;
 }
 
@@ -138,10 +162,17 @@ int main(int argc, char** argv) {
   plan->add_option("--iterations", plan_cmd.iterations,
                    "Speed-fit updates (overrides speed_fit.iterations)");
   plan->add_flag("-q,--quiet", plan_cmd.quiet, "Print nothing on success");
+  plan->add_flag("--plot", plan_cmd.plot, "Also draw the figures into OUTPUT/figures (needs gnuplot-nox)");
+
+  std::string plot_dir;
+  auto* plot = app.add_subcommand("plot", "Draw the figures of a plan folder into DIR/figures (needs gnuplot-nox)");
+  plot->add_option("dir", plot_dir, "Plan folder written by twolink plan")->required();
 
   std::string paper_output;
   auto* paper = app.add_subcommand("paper", "Run the paper's example (N = 61 and 121, built in)");
-  paper->add_option("-o,--output", paper_output, "Output folder for both plans");
+  paper->add_option("-o,--output", paper_output, "Output folder: the plans, their figures and report.md");
+  bool paper_no_plot = false;
+  paper->add_flag("--no-plot", paper_no_plot, "Write the plans without figures");
 
   try {
     app.parse(argc, argv);
@@ -155,7 +186,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (plan->parsed()) return run_plan(plan_cmd);
-    return run_paper(paper_output);
+    if (plot->parsed()) return run_plot(plot_dir);
+    return run_paper(paper_output, paper_no_plot);
   } catch (const twolink::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitInvalidInput;

@@ -1,5 +1,7 @@
 #include "plan_writer.hpp"
 
+#include "figure_data.hpp"
+
 #include <twolink/path.hpp>
 #include <twolink/version.hpp>
 
@@ -125,6 +127,9 @@ void write_plan_files(const std::filesystem::path& dir, const Plan& plan,
     for (const auto& it : plan.speed_fit->history)
       csv += fmt::format("{},{},{},{}\n", it.iteration, it.tf, it.error_norm, it.lambda_norm);
   write_text(dir / "iterations.csv", csv);
+  // What `twolink plot` needs beyond these: the initial trajectory, every
+  // iteration's knots, and plan.json.
+  write_figure_data(dir, plan, rate);
 }
 
 std::string summary_json(const OptimalPlan& plan, double rate, std::size_t sample_count) {
@@ -182,6 +187,7 @@ void write_plan_files(const std::filesystem::path& dir, const OptimalPlan& plan,
     csv += fmt::format("{},{},{},{},{},{},{}\n", w.t, w.phi[0], w.phi[1], w.dphi[0], w.dphi[1],
                        w.ddphi[0], w.ddphi[1]);
   write_text(dir / "waypoints.csv", csv);
+  write_figure_data(dir, plan, rate);
 }
 
 }  // namespace twolink::io

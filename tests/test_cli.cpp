@@ -184,12 +184,14 @@ class Cli : public ::testing::Test {
 
   fs::path out() const { return work_ / "out"; }
 
-  /// Runs the binary with `args` in `cwd` (the work folder by default).
-  Result run(const std::vector<std::string>& args, const fs::path& cwd = {}) {
+  /// Runs the binary with `args` in `cwd` (the work folder by default), with the
+  /// environment assignments `env` (e.g. "PATH=/x") in front of the command.
+  Result run(const std::vector<std::string>& args, const fs::path& cwd = {},
+             const std::string& env = "") {
     const fs::path out_file = root_ / "capture" / "stdout";
     const fs::path err_file = root_ / "capture" / "stderr";
     std::string command = "cd " + shell_quote((cwd.empty() ? work_ : cwd).string()) + " && " +
-                          shell_quote(kCli);
+                          env + (env.empty() ? "" : " ") + shell_quote(kCli);
     for (const auto& a : args) command += " " + shell_quote(a);
     command += " <" + shell_quote("/dev/null") + " >" + shell_quote(out_file.string()) + " 2>" +
                shell_quote(err_file.string());
@@ -451,8 +453,8 @@ TEST_F(Cli, UnknownNestedKey) {
                         {"config.yaml:5", "unknown key 'speed_fit.itrations'", "iterations"});
   expect_invalid_config(kValid + "output: {rate: 10, format: csv}\n",
                         {"unknown key 'output.format'", "allowed here: rate"});
-  expect_invalid_config(kPath + "limits: {velocity: [1, 1], acceleration: [1, 1], torque: [1, 1]}\n",
-                        {"unknown key 'limits.torque'"});
+  expect_invalid_config(kPath + "limits: {velocity: [1, 1], acceleration: [1, 1], jerk: [1, 1]}\n",
+                        {"unknown key 'limits.jerk'"});
   expect_invalid_config(kLimits + "path: {knots: [[1, 1], [2, 1]], points: []}\n",
                         {"unknown key 'path.points'"});
   expect_invalid_config(kLimits + "path: {arcs: [{center: [0, 0], axes: [1, 1], from_deg: 0, "
@@ -575,6 +577,7 @@ TEST_F(Cli, OutputPathThatCannotBeAFolder) {
 
 // --- Successful runs -------------------------------------------------------------
 
+// The four files of the issue, plus the three `twolink plot` reads (figure_data.hpp).
 TEST_F(Cli, PlanWritesTheFourFilesWithExactHeaders) {
   const Result r = plan(paper_config());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -586,8 +589,9 @@ TEST_F(Cli, PlanWritesTheFourFilesWithExactHeaders) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(out())) names.push_back(e.path().filename());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"iterations.csv", "knots.csv", "summary.json",
-                                             "trajectory.csv"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"initial_trajectory.csv", "iteration_knots.csv",
+                                             "iterations.csv", "knots.csv", "plan.json",
+                                             "summary.json", "trajectory.csv"}));
   // Nothing left beside the output folder (no temporary or old folders).
   std::vector<std::string> siblings;
   for (const auto& e : fs::directory_iterator(work_)) siblings.push_back(e.path().filename());
@@ -921,6 +925,74 @@ TEST_F(Cli, PaperCommandComparesTheMethods) {
     EXPECT_TRUE(contains(r.out, part)) << "stdout lacks '" << part << "'";
   EXPECT_EQ(read_json(out() / "optimal-61" / "summary.json")["method"], "optimal");
   EXPECT_TRUE(fs::is_regular_file(out() / "optimal-61" / "waypoints.csv"));
+}
+
+}  // namespace
+
+// ---- figures (issue 3) ------------------------------------------------------
+
+namespace {
+
+bool has_signature(const fs::path& file, const std::string& signature) {
+  const std::string text = read_text(file);
+  return text.size() > 1000 && text.compare(0, signature.size(), signature) == 0;
+}
+
+TEST_F(Cli, PlanWithPlotDrawsTheFiguresAndPlotRedrawsThem) {
+  const Result r = plan(config(kValid), {"--plot"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "and figures/"));
+  for (const char* name : {"path", "joint_angles", "joint_velocities", "joint_accelerations",
+                           "tip_speed", "joint_torques"}) {
+    EXPECT_TRUE(has_signature(out() / "figures" / (std::string(name) + ".png"), "\x89PNG")) << name;
+    EXPECT_TRUE(contains(read_text(out() / "figures" / (std::string(name) + ".svg")), "</svg>")) << name;
+  }
+  EXPECT_TRUE(has_signature(out() / "figures" / "motion.gif", "GIF89a"));
+  // Without a profile there is no speed fit to draw.
+  EXPECT_FALSE(fs::exists(out() / "figures" / "error_norm.png"));
+
+  fs::remove_all(out() / "figures");
+  const Result again = run({"plot", "out"});
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_TRUE(contains(again.out, "wrote out/figures"));
+  EXPECT_TRUE(has_signature(out() / "figures" / "tip_speed.png", "\x89PNG"));
+}
+
+TEST_F(Cli, PlotRefusesAFolderThatIsNotAPlan) {
+  fs::create_directories(work_ / "notaplan");
+  write_text(work_ / "notaplan" / "summary.json", "{}\n");
+  expect_invalid({"plot", "notaplan"}, {"notaplan"});
+  expect_invalid({"plot", "missing"}, {"missing"});
+}
+
+TEST_F(Cli, PlotWithoutGnuplotSaysWhatToInstall) {
+  ASSERT_EQ(plan(config(kValid)).code, 0);
+  const auto before = snapshot(work_);
+  const Result r = run({"plot", "out"}, {}, "PATH=/nonexistent");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "gnuplot-nox")) << r.err;
+  EXPECT_EQ(snapshot(work_), before);
+  const Result p = run({"plan", "config.yaml", "-o", "out2", "--plot"}, {}, "PATH=/nonexistent");
+  EXPECT_EQ(p.code, 2);
+  EXPECT_TRUE(contains(p.err, "gnuplot-nox")) << p.err;
+  EXPECT_FALSE(fs::exists(work_ / "out2"));
+}
+
+}  // namespace
+
+namespace {
+
+// A time-optimal plan folder draws too; it has no speed fit to draw.
+TEST_F(Cli, OptimalPlanFolderCanBePlotted) {
+  const Result r = plan(config("method: optimal\n" + kValid + kProfile), {"--plot"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has_signature(out() / "figures" / "tip_speed.png", "\x89PNG"));
+  EXPECT_TRUE(has_signature(out() / "figures" / "motion.gif", "GIF89a"));
+  EXPECT_FALSE(fs::exists(out() / "figures" / "speed_fit_iterations.png"));
+  const json plan_json = read_json(out() / "plan.json");
+  EXPECT_EQ(plan_json["method"], "optimal");
+  EXPECT_EQ(plan_json["final"]["tf"].get<double>(),
+            read_json(out() / "summary.json")["final"]["tf"].get<double>());
 }
 
 }  // namespace

@@ -1,2 +1,580 @@
+// Figures (issue 3): the figure data of a plan folder, `plot` on it, the paper's
+// comparison, and the failures (not a plan folder, no gnuplot) that must leave
+// nothing behind.
+#include "config.hpp"
+#include "figure_data.hpp"
+#include "figures.hpp"
+#include "paper_example.hpp"
+#include "plan_writer.hpp"
+
+#include <twolink/twolink.hpp>
+
 #include <gtest/gtest.h>
-// Placeholder, replaced by the real tests of this file.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <random>
+#include <regex>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace twolink;
+
+std::string read_file(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& tag) {
+  static std::mt19937 rng(std::random_device{}());
+  fs::path dir = fs::temp_directory_path() /
+                 ("twolink-test-plot-" + tag + "-" + std::to_string(rng() % 100000000));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Writes a plan folder as `twolink plan` will once write_figure_data is wired in.
+void write_plan_folder(const fs::path& dir, const io::Config& config) {
+  const Plan plan = plan_trajectory(config.plan);
+  const auto samples = sample(plan, config.output.rate);
+  fs::create_directories(dir);
+  io::write_plan_files(dir, plan, samples, config.output.rate);
+  io::write_figure_data(dir, plan, config.output.rate);
+}
+
+/// Named blocks of a figure's .dat file: "# [name] ..." then rows of numbers.
+std::map<std::string, std::vector<std::vector<double>>> read_blocks(const fs::path& file) {
+  std::map<std::string, std::vector<std::vector<double>>> blocks;
+  std::istringstream in(read_file(file));
+  std::string line, current;
+  while (std::getline(in, line)) {
+    if (line.rfind("# [", 0) == 0) {
+      current = line.substr(3, line.find(']') - 3);
+      blocks[current];
+      continue;
+    }
+    if (line.empty() || current.empty()) continue;
+    std::istringstream fields(line);
+    std::vector<double> row;
+    std::string f;
+    while (fields >> f) {
+      if (f.front() == '"') break;  // a label column
+      row.push_back(std::stod(f));
+    }
+    blocks[current].push_back(row);
+  }
+  return blocks;
+}
+
+std::vector<std::vector<double>> read_csv_rows(const fs::path& file) {
+  std::istringstream in(read_file(file));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    std::string f;
+    while (std::getline(fields, f, ','))
+      row.push_back(f.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(f));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void expect_png(const fs::path& f) {
+  const std::string s = read_file(f);
+  ASSERT_GT(s.size(), 5000u) << f;
+  EXPECT_EQ(s.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << f;
+  // IHDR: width and height, big-endian, at bytes 16..23.
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(s[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(s[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(s[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(s[at + 3]));
+  };
+  EXPECT_GE(be32(16), 600u) << f;
+  EXPECT_LE(be32(16), 2000u) << f;
+  EXPECT_GE(be32(20), 400u) << f;
+  EXPECT_LE(be32(20), 2000u) << f;
+}
+
+void expect_svg(const fs::path& f) {
+  const std::string s = read_file(f);
+  ASSERT_GT(s.size(), 2000u) << f;
+  EXPECT_TRUE(s.rfind("<?xml", 0) == 0 || s.rfind("<svg", 0) == 0) << f;
+  EXPECT_NE(s.find("</svg>"), std::string::npos) << f;
+}
+
+void expect_gif(const fs::path& f) {
+  const std::string s = read_file(f);
+  ASSERT_GT(s.size(), 20000u) << f;
+  EXPECT_LT(s.size(), 6u * 1024u * 1024u) << f << ": the animation is too large for a README";
+  EXPECT_EQ(s.substr(0, 6), "GIF89a") << f;
+}
+
+bool has_figure_files(const fs::path& figures, std::string_view name) {
+  const std::string n(name);
+  return fs::exists(figures / (n + ".png")) && fs::exists(figures / (n + ".svg")) &&
+         fs::exists(figures / (n + ".gp")) && fs::exists(figures / (n + ".dat"));
+}
+
+bool profile_only(std::string_view name) {
+  for (auto p : io::kProfileOnlyFigures)
+    if (p == name) return true;
+  return false;
+}
+
+/// Sets PATH for the lifetime of the object.
+class ScopedPath {
+ public:
+  explicit ScopedPath(const std::string& value) {
+    const char* old = std::getenv("PATH");
+    if (old) old_ = old;
+    ::setenv("PATH", value.c_str(), 1);
+  }
+  ~ScopedPath() {
+    if (old_)
+      ::setenv("PATH", old_->c_str(), 1);
+    else
+      ::unsetenv("PATH");
+  }
+
+ private:
+  std::optional<std::string> old_;
+};
+
+// ---------------------------------------------------------------------------
+// The paper example (N = 61), planned and plotted once for the suite.
+// ---------------------------------------------------------------------------
+
+// One plot for every check (ctest runs each test case in its own process, and
+// drawing takes seconds): the checks are registered and run by one test case.
+class PaperPlot : public ::testing::Test {
+ public:
+  static void SetUpTestSuite() {
+    root_ = new fs::path(fresh_dir("paper61"));
+    dir_ = new fs::path(*root_ / "plan");
+    write_plan_folder(*dir_, io::paper_example_config(61));
+    result_ = new io::PlotResult(io::plot_plan_folder(*dir_));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete root_;
+    delete dir_;
+    delete result_;
+  }
+  static fs::path figures() { return *dir_ / "figures"; }
+  static json summary() { return json::parse(read_file(*dir_ / "summary.json")); }
+
+  static fs::path* root_;
+  static fs::path* dir_;
+  static io::PlotResult* result_;
+};
+std::vector<std::pair<std::string, void (*)()>>& paper_checks() {
+  static std::vector<std::pair<std::string, void (*)()>> checks;
+  return checks;
+}
+#define PAPER_CHECK(name)                                                        \
+  void name();                                                                   \
+  const bool name##_registered = (paper_checks().emplace_back(#name, &name), true); \
+  void name()
+
+fs::path* PaperPlot::root_ = nullptr;
+fs::path* PaperPlot::dir_ = nullptr;
+io::PlotResult* PaperPlot::result_ = nullptr;
+
+PAPER_CHECK(EveryFigureIsValidPngAndSvgWithItsScriptAndData) {
+  for (auto name : io::kPlanFigures) {
+    SCOPED_TRACE(std::string(name));
+    ASSERT_TRUE(has_figure_files(PaperPlot::figures(), name));
+    expect_png(PaperPlot::figures() / (std::string(name) + ".png"));
+    expect_svg(PaperPlot::figures() / (std::string(name) + ".svg"));
+    const std::string script = read_file(PaperPlot::figures() / (std::string(name) + ".gp"));
+    EXPECT_NE(script.find("load 'style.gp'"), std::string::npos);
+    EXPECT_NE(script.find(std::string(name) + ".dat"), std::string::npos);
+  }
+  EXPECT_TRUE(fs::exists(PaperPlot::figures() / "style.gp"));
+  expect_gif(PaperPlot::figures() / "motion.gif");
+  EXPECT_TRUE(fs::exists(PaperPlot::figures() / "motion.gp"));
+  EXPECT_TRUE(fs::exists(PaperPlot::figures() / "motion.dat"));
+  EXPECT_TRUE(PaperPlot::result_->skipped.empty());
+}
+
+PAPER_CHECK(ResultListsExactlyTheFilesWritten) {
+  std::vector<std::string> on_disk;
+  for (const auto& e : fs::directory_iterator(PaperPlot::figures()))
+    on_disk.push_back("figures/" + e.path().filename().string());
+  std::vector<std::string> listed = PaperPlot::result_->files;
+  std::sort(on_disk.begin(), on_disk.end());
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(listed, on_disk);
+  // Nothing temporary is left beside the plan folder's figures.
+  for (const auto& e : fs::directory_iterator(*PaperPlot::dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+PAPER_CHECK(GnuplotPrintsNoWarnings) {
+  for (const auto& w : PaperPlot::result_->warnings) ADD_FAILURE() << w;
+}
+
+PAPER_CHECK(TipSpeedFigureEndsAtTheFinalDuration) {
+  const auto blocks = read_blocks(PaperPlot::figures() / "tip_speed.dat");
+  const double tf = PaperPlot::summary()["final"]["tf"].get<double>();
+  ASSERT_FALSE(blocks.at("final").empty());
+  EXPECT_EQ(blocks.at("final").back()[0], tf);
+  EXPECT_EQ(blocks.at("final").front()[0], 0.0);
+  EXPECT_EQ(blocks.at("profile").back()[0], tf);
+  // The initial curve ends at the configured tf (8 pi).
+  EXPECT_NEAR(blocks.at("initial").back()[0], io::paper_example_config(61).plan.tf, 1e-12);
+  // The profile's breakpoints are the configured ones.
+  const io::Config config = io::paper_example_config(61);
+  const auto& profile = *config.plan.profile;
+  ASSERT_EQ(blocks.at("profile").size(), profile.breakpoints.size());
+  for (std::size_t i = 0; i < profile.breakpoints.size(); ++i)
+    EXPECT_EQ(blocks.at("profile")[i][1], profile.breakpoints[i].speed);
+}
+
+PAPER_CHECK(TipSpeedDataIsTrajectoryCsv) {
+  const auto rows = read_csv_rows(*PaperPlot::dir_ / "trajectory.csv");
+  const auto blocks = read_blocks(PaperPlot::figures() / "tip_speed.dat");
+  ASSERT_EQ(blocks.at("final").size(), rows.size());  // 100 Hz over 32 s: not thinned
+  for (std::size_t i = 0; i < rows.size(); i += 97) {
+    EXPECT_EQ(blocks.at("final")[i][0], rows[i][0]);
+    EXPECT_EQ(blocks.at("final")[i][1], rows[i][9]);
+  }
+}
+
+PAPER_CHECK(LimitLinesAreTheConfiguredLimits) {
+  const auto limits = io::paper_example_config(61).plan.limits;
+  const auto v = read_blocks(PaperPlot::figures() / "joint_velocities.dat");
+  const auto a = read_blocks(PaperPlot::figures() / "joint_accelerations.dat");
+  for (int j = 0; j < 2; ++j) {
+    const std::string block = "limit" + std::to_string(j + 1);
+    ASSERT_EQ(v.at(block).size(), 4u);
+    EXPECT_EQ(v.at(block)[0][1], limits.velocity[j]);
+    EXPECT_EQ(v.at(block)[3][1], -limits.velocity[j]);
+    EXPECT_EQ(a.at(block)[0][1], limits.acceleration[j]);
+    EXPECT_EQ(a.at(block)[3][1], -limits.acceleration[j]);
+  }
+  // The velocity figure's limit labels name the values.
+  const std::string script = read_file(PaperPlot::figures() / "joint_velocities.gp");
+  EXPECT_NE(script.find("limit ±0.35 rad/s"), std::string::npos);
+  EXPECT_NE(script.find("limit ±0.5 rad/s"), std::string::npos);
+  // No torque limits configured: none drawn.
+  EXPECT_EQ(read_blocks(PaperPlot::figures() / "joint_torques.dat").count("limit1"), 0u);
+}
+
+PAPER_CHECK(PosesEndAtTheirKnots) {
+  const auto blocks = read_blocks(PaperPlot::figures() / "path.dat");
+  const auto knots = read_csv_rows(*PaperPlot::dir_ / "knots.csv");
+  const auto& arms = blocks.at("arms");
+  // First, last and the 8 breakpoints (which include the first and last knot).
+  const std::vector<int> marked{1, 6, 26, 29, 33, 36, 56, 61};
+  ASSERT_EQ(arms.size(), marked.size());
+  for (std::size_t p = 0; p < marked.size(); ++p) {
+    const auto& knot = knots[static_cast<std::size_t>(marked[p] - 1)];
+    EXPECT_EQ(arms[p][4], marked[p]);
+    EXPECT_NEAR(std::hypot(arms[p][0], arms[p][1]), 1.6, 1e-12);
+    EXPECT_NEAR(std::hypot(arms[p][2] - arms[p][0], arms[p][3] - arms[p][1]), 1.6, 1e-12);
+    EXPECT_NEAR(arms[p][2], knot[2], 1e-9) << "knot " << marked[p];
+    EXPECT_NEAR(arms[p][3], knot[3], 1e-9) << "knot " << marked[p];
+  }
+  const auto& reach = blocks.at("reach");
+  EXPECT_NEAR(std::hypot(reach[10][0], reach[10][1]), 3.2, 1e-12);
+}
+
+PAPER_CHECK(NormFiguresAreIterationsCsv) {
+  const auto rows = read_csv_rows(*PaperPlot::dir_ / "iterations.csv");
+  const auto e = read_blocks(PaperPlot::figures() / "error_norm.dat");
+  const auto l = read_blocks(PaperPlot::figures() / "lambda_norm.dat");
+  ASSERT_EQ(e.at("iterations").size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(e.at("iterations")[i][1], rows[i][2]);
+    EXPECT_EQ(l.at("iterations")[i][1], rows[i][3]);
+  }
+  const int best = PaperPlot::summary()["speed_fit"]["best_iteration"].get<int>();
+  EXPECT_EQ(e.at("selected")[0][0], best);
+  EXPECT_EQ(e.at("selected")[0][1], PaperPlot::summary()["final"]["error_norm"].get<double>());
+  const std::string script = read_file(PaperPlot::figures() / "error_norm.gp");
+  EXPECT_NE(script.find("set logscale y"), std::string::npos);
+}
+
+PAPER_CHECK(IterationFigureShowsTheFirstIterationsAndTheSelectedOne) {
+  const auto blocks = read_blocks(PaperPlot::figures() / "speed_fit_iterations.dat");
+  for (int k = 0; k <= 4; ++k) EXPECT_EQ(blocks.count("iteration " + std::to_string(k)), 1u) << k;
+  const int best = PaperPlot::summary()["speed_fit"]["best_iteration"].get<int>();
+  const auto& sel = blocks.at("iteration " + std::to_string(best));
+  const auto knot_times = PaperPlot::summary()["final"]["knot_times"].get<std::vector<double>>();
+  ASSERT_EQ(sel.size(), knot_times.size());
+  for (std::size_t i = 0; i < sel.size(); ++i) EXPECT_EQ(sel[i][0], knot_times[i]);
+  // The selected iteration's knot speeds are knots.csv's.
+  const auto knots = read_csv_rows(*PaperPlot::dir_ / "knots.csv");
+  for (std::size_t i = 0; i < sel.size(); ++i) EXPECT_NEAR(sel[i][1], knots[i][8], 1e-12);
+}
+
+PAPER_CHECK(AnimationRunsInRealTime) {
+  const auto blocks = read_blocks(PaperPlot::figures() / "motion.dat");
+  const auto& frames = blocks.at("frames");
+  const double tf = PaperPlot::summary()["final"]["tf"].get<double>();
+  EXPECT_EQ(frames.front()[0], 0.0);
+  EXPECT_EQ(frames.back()[0], tf);
+  EXPECT_NEAR(frames[1][0] - frames[0][0], 0.1, 1e-12);  // 10 fps, GIF delay 10/100 s
+  EXPECT_NE(read_file(PaperPlot::figures() / "motion.gp").find("delay 10 "), std::string::npos);
+  // Links keep their lengths.
+  for (const auto& f : frames) {
+    EXPECT_NEAR(std::hypot(f[1], f[2]), 1.6, 1e-9);
+    EXPECT_NEAR(std::hypot(f[3] - f[1], f[4] - f[2]), 1.6, 1e-9);
+  }
+}
+
+PAPER_CHECK(ReplottingReplacesTheFiguresFolder) {
+  const fs::path copy = *PaperPlot::root_ / "again";
+  fs::copy(*PaperPlot::dir_, copy, fs::copy_options::recursive);
+  std::ofstream(copy / "figures" / "stale.txt") << "old";
+  io::plot_plan_folder(copy);
+  EXPECT_FALSE(fs::exists(copy / "figures" / "stale.txt"));
+  EXPECT_TRUE(fs::exists(copy / "figures" / "path.png"));
+}
+
+TEST_F(PaperPlot, FiguresAndTheirData) {
+  for (const auto& [name, check] : paper_checks()) {
+    SCOPED_TRACE(name);
+    check();
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Figure data written beside the plan files
+// ---------------------------------------------------------------------------
+
+TEST(FigureData, FilesDescribeThePlan) {
+  const fs::path dir = fresh_dir("data");
+  const auto config = io::paper_example_config(61);
+  const Plan plan = plan_trajectory(config.plan);
+  io::write_figure_data(dir, plan, 100.0);
+
+  const auto initial = read_csv_rows(dir / "initial_trajectory.csv");
+  EXPECT_EQ(read_file(dir / "initial_trajectory.csv").substr(0, 9), "t,phi1,ph");
+  EXPECT_EQ(initial.size(), sample_times(plan.initial.duration(), 100.0).size());
+  EXPECT_EQ(initial.back()[0], plan.initial.duration());
+  EXPECT_NEAR(initial.back()[7], config.plan.knots.back()[0], 1e-9);  // ends at the last knot
+  EXPECT_EQ(initial.front()[9], 0.0);                                  // at rest
+
+  const auto iters = read_csv_rows(dir / "iteration_knots.csv");
+  const auto& history = plan.speed_fit->history;
+  ASSERT_EQ(iters.size(), history.size() * config.plan.knots.size());
+  for (const auto& r : iters) {
+    const auto& it = history[static_cast<std::size_t>(r[0])];
+    EXPECT_EQ(r[2], it.knot_times[static_cast<std::size_t>(r[1]) - 1] - it.knot_times.front());
+  }
+
+  const json j = json::parse(read_file(dir / "plan.json"));
+  EXPECT_EQ(j["figure_data_version"], io::kFigureDataVersion);
+  EXPECT_EQ(j["arm"]["l1"], 1.6);
+  EXPECT_EQ(j["knot_count"], 61);
+  EXPECT_EQ(j["final"]["tf"], plan.final.duration());
+  EXPECT_EQ(j["initial"]["knot_times"].size(), 61u);
+  EXPECT_EQ(j["profile"]["breakpoints"].size(), 8u);
+  EXPECT_EQ(j["profile"]["breakpoints"][1]["knot"], 6);
+  EXPECT_EQ(j["profile"]["breakpoints"][1]["t_final"], plan.final.knot_times()[5]);
+  EXPECT_TRUE(j["limits"]["torque"].is_null());
+  fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// A plan without a profile (and with torque limits)
+// ---------------------------------------------------------------------------
+
+TEST(PlotNoProfile, DrawsEverythingButTheSpeedFitFigures) {
+  const fs::path root = fresh_dir("noprofile");
+  io::Config config = io::paper_example_config(61);
+  config.plan.profile.reset();
+  config.plan.limits.torque = Vec2{150.0, 90.0};
+  config.output.rate = 20.0;
+  write_plan_folder(root / "plan", config);
+  const auto result = io::plot_plan_folder(root / "plan");
+  const fs::path figures = root / "plan" / "figures";
+  for (auto name : io::kPlanFigures) {
+    SCOPED_TRACE(std::string(name));
+    if (profile_only(name)) {
+      EXPECT_FALSE(fs::exists(figures / (std::string(name) + ".png")));
+    } else {
+      ASSERT_TRUE(has_figure_files(figures, name));
+      expect_png(figures / (std::string(name) + ".png"));
+      expect_svg(figures / (std::string(name) + ".svg"));
+    }
+  }
+  expect_gif(figures / "motion.gif");
+  EXPECT_EQ(result.skipped.size(), io::kProfileOnlyFigures.size());
+  for (const auto& w : result.warnings) ADD_FAILURE() << w;
+
+  const auto tip = read_blocks(figures / "tip_speed.dat");
+  EXPECT_EQ(tip.count("profile"), 0u);
+  const json summary = json::parse(read_file(root / "plan" / "summary.json"));
+  EXPECT_EQ(tip.at("final").back()[0], summary["final"]["tf"].get<double>());
+  // Torque limits drawn when configured.
+  const auto tau = read_blocks(figures / "joint_torques.dat");
+  EXPECT_EQ(tau.at("limit1")[0][1], 150.0);
+  EXPECT_EQ(tau.at("limit2")[0][1], 90.0);
+  // Poses only at the first and last knot.
+  EXPECT_EQ(read_blocks(figures / "path.dat").at("arms").size(), 2u);
+  if (std::getenv("TWOLINK_TEST_KEEP")) return;  // to look at the figures
+  fs::remove_all(root);
+}
+
+// ---------------------------------------------------------------------------
+// Failures: exit 2 in the CLI, nothing written
+// ---------------------------------------------------------------------------
+
+TEST(PlotErrors, NotAPlanFolder) {
+  const fs::path dir = fresh_dir("notaplan");
+  std::ofstream(dir / "notes.txt") << "hello";
+  try {
+    io::plot_plan_folder(dir);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a plan folder"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "figures"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+  EXPECT_THROW(io::plot_plan_folder(dir / "missing"), InputError);
+  EXPECT_FALSE(fs::exists(dir / "missing"));
+  fs::remove_all(dir);
+}
+
+TEST(PlotErrors, BrokenPlanFolder) {
+  const fs::path root = fresh_dir("broken");
+  write_plan_folder(root / "plan", io::paper_example_config(61));
+  std::ofstream(root / "plan" / "knots.csv", std::ios::app) << "62,1,2\n";
+  EXPECT_THROW(io::plot_plan_folder(root / "plan"), InputError);
+  EXPECT_FALSE(fs::exists(root / "plan" / "figures"));
+  fs::remove_all(root);
+}
+
+TEST(PlotErrors, PlanFolderWithoutFigureData) {
+  const fs::path root = fresh_dir("nodata");
+  write_plan_folder(root / "plan", io::paper_example_config(61));
+  fs::remove(root / "plan" / "plan.json");
+  try {
+    io::plot_plan_folder(root / "plan");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plan.json"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root / "plan" / "figures"));
+  fs::remove_all(root);
+}
+
+TEST(PlotErrors, GnuplotMissing) {
+  const fs::path root = fresh_dir("nognuplot");
+  write_plan_folder(root / "plan", io::paper_example_config(61));
+  fs::create_directories(root / "emptybin");
+  const auto before = std::distance(fs::directory_iterator(root / "plan"), fs::directory_iterator{});
+  {
+    ScopedPath path((root / "emptybin").string());
+    EXPECT_FALSE(io::find_gnuplot());
+    try {
+      io::plot_plan_folder(root / "plan");
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("gnuplot-nox"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(io::plot_paper_comparison(root), InputError);  // not a paper folder either
+  }
+  EXPECT_TRUE(io::find_gnuplot());
+  EXPECT_FALSE(fs::exists(root / "plan" / "figures"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(root / "plan"), fs::directory_iterator{}), before);
+  fs::remove_all(root);
+}
+
+// A plan folder the CLI writes: drawable once `twolink plan` writes the figure
+// data (write_figure_data wired into write_plan_files), a clear InputError before.
+TEST(PlotCli, PlanFolderFromTheCli) {
+  const fs::path root = fresh_dir("cli");
+  {
+    std::ofstream(root / "cfg.yaml") << io::paper_example_yaml(61);
+  }
+  const std::string cmd = std::string("\"") + TWOLINK_CLI + "\" plan \"" +
+                          (root / "cfg.yaml").string() + "\" -q -o \"" +
+                          (root / "plan").string() + "\"";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  if (fs::exists(root / "plan" / "plan.json")) {
+    io::plot_plan_folder(root / "plan");
+    expect_png(root / "plan" / "figures" / "tip_speed.png");
+  } else {
+    EXPECT_THROW(io::plot_plan_folder(root / "plan"), InputError);
+    EXPECT_FALSE(fs::exists(root / "plan" / "figures"));
+  }
+  fs::remove_all(root);
+}
+
+// ---------------------------------------------------------------------------
+// The paper's comparison: Fig. 10 and report.md
+// ---------------------------------------------------------------------------
+
+void write_paper_folder(const fs::path& dir) {
+  for (int n : {61, 121}) write_plan_folder(dir / ("paper-" + std::to_string(n)), io::paper_example_config(n));
+}
+
+TEST(PaperComparison, Fig10AndAReportWhoseImagesExist) {
+  const fs::path root = fresh_dir("paper");
+  write_paper_folder(root);
+  const auto result = io::plot_paper_comparison(root);
+  for (const auto& w : result.warnings) ADD_FAILURE() << w;
+  const fs::path fig = root / "figures";
+  ASSERT_TRUE(has_figure_files(fig, io::kPaperComparisonFigure));
+  expect_png(fig / (std::string(io::kPaperComparisonFigure) + ".png"));
+  expect_svg(fig / (std::string(io::kPaperComparisonFigure) + ".svg"));
+  for (const char* sub : {"paper-61", "paper-121"}) {
+    expect_png(root / sub / "figures" / "error_norm.png");
+    expect_gif(root / sub / "figures" / "motion.gif");
+  }
+  // Fig. 10's data: both histories and the paper's plateaus.
+  const auto blocks = read_blocks(fig / (std::string(io::kPaperComparisonFigure) + ".dat"));
+  EXPECT_EQ(blocks.at("N=61").size(), read_csv_rows(root / "paper-61" / "iterations.csv").size());
+  EXPECT_EQ(blocks.at("N=121").size(), read_csv_rows(root / "paper-121" / "iterations.csv").size());
+  EXPECT_EQ(blocks.at("paper N=61")[0][1], io::paper_reported(61).error_norm_plateau);
+  EXPECT_EQ(blocks.at("paper N=121")[0][1], io::paper_reported(121).error_norm_plateau);
+
+  const std::string report = read_file(root / "report.md");
+  const json s61 = json::parse(read_file(root / "paper-61" / "summary.json"));
+  char tf[32];
+  std::snprintf(tf, sizeof tf, "%.4f", s61["final"]["tf"].get<double>());
+  EXPECT_NE(report.find(tf), std::string::npos) << report;
+  EXPECT_NE(report.find("31.9"), std::string::npos);
+  EXPECT_NE(report.find("0.0135"), std::string::npos);
+  EXPECT_NE(report.find("0.0015"), std::string::npos);
+  const std::regex image(R"(!\[[^\]]*\]\(([^)]+)\))");
+  int images = 0;
+  for (auto it = std::sregex_iterator(report.begin(), report.end(), image);
+       it != std::sregex_iterator(); ++it, ++images) {
+    const std::string link = (*it)[1];
+    EXPECT_FALSE(fs::path(link).is_absolute()) << link;
+    EXPECT_TRUE(fs::exists(root / link)) << link;
+  }
+  EXPECT_EQ(images, 2 + 2 * 9);  // Fig. 10, the animation, 9 figures for each N
+  fs::remove_all(root);
+}
+
+// Not a test: writes the paper's plan folders with figures into
+// $TWOLINK_PAPER_OUTPUT (docs/generate.sh uses it while `twolink paper` does not
+// draw yet).
+TEST(PaperOutput, WriteWhenAsked) {
+  const char* out = std::getenv("TWOLINK_PAPER_OUTPUT");
+  if (!out) GTEST_SKIP() << "TWOLINK_PAPER_OUTPUT not set";
+  fs::remove_all(out);
+  write_paper_folder(out);
+  io::plot_paper_comparison(out);
+}
+
+}  // namespace

@@ -1,0 +1,31 @@
+#!/bin/sh
+# Regenerates the committed figures of the paper's example from scratch:
+#   docs/report.md                        the paper and twolink side by side
+#   docs/figures/error_norm_61_121.png    the paper's Fig. 10
+#   docs/paper-61/figures/*.png, motion.gif
+#   docs/paper-121/figures/*.png
+#   docs/optimal-61/figures/*.png         the time-optimal method on the same example
+# (PNG and one GIF only: the SVGs, scripts and data stay out of the repository;
+# `twolink paper -o DIR` writes them all.)
+# Usage: docs/generate.sh [BUILD_DIR]      BUILD_DIR holds the twolink binary (default: build)
+# Needs gnuplot (Debian: gnuplot-nox).
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+build=$(cd "${1:-$here/../build}" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+"$build/twolink" paper -o "$tmp/paper" >/dev/null
+test -f "$tmp/paper/report.md" || { echo "twolink paper drew no figures: is gnuplot-nox installed?" >&2; exit 2; }
+
+for d in paper-61 paper-121 optimal-61; do
+  rm -rf "${here:?}/$d"
+  mkdir -p "$here/$d/figures"
+  cp "$tmp/paper/$d/figures/"*.png "$here/$d/figures/"
+done
+cp "$tmp/paper/paper-61/figures/motion.gif" "$here/paper-61/figures/"
+rm -rf "${here:?}/figures"
+mkdir -p "$here/figures"
+cp "$tmp/paper/figures/"*.png "$here/figures/"
+cp "$tmp/paper/report.md" "$here/report.md"
+echo "wrote $here/report.md and its figures"
