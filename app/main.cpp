@@ -49,6 +49,26 @@ void validate_flags(const PlanCommand& cmd) {
     throw InputError(fmt::format("--iterations must be non-negative, got {}", *cmd.iterations));
 }
 
+// Writes the plan folder of either method (and its figures with --plot), then
+// prints the summary; `print` prints the method's own summary.
+template <class AnyPlan, class Print>
+int write_plan_folder(const PlanCommand& cmd, const io::Config& config, const AnyPlan& plan,
+                      Print print) {
+  const auto samples = sample(plan, config.output.rate);
+  io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
+    io::write_plan_files(dir, plan, samples, config.output.rate);
+    if (cmd.plot) io::plot_plan_folder(dir);
+  });
+  if (!cmd.quiet) {
+    print(samples);
+    std::printf("  wrote %s/{summary.json,plan.json,trajectory.csv,initial_trajectory.csv,knots.csv,"
+                "iterations.csv,iteration_knots.csv%s}%s\n",
+                cmd.output.c_str(), config.method == io::Method::optimal ? ",waypoints.csv" : "",
+                cmd.plot ? " and figures/" : "");
+  }
+  return kExitOk;
+}
+
 int run_plan(const PlanCommand& cmd) {
   validate_flags(cmd);
   io::Config config = io::load_config_file(cmd.config);
@@ -58,32 +78,12 @@ int run_plan(const PlanCommand& cmd) {
     throw InputError("--plot needs gnuplot, which is not on PATH: install gnuplot-nox");
   if (config.method == io::Method::optimal) {
     const OptimalPlan plan = plan_optimal(config.plan);
-    const auto samples = sample(plan, config.output.rate);
-    io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
-      io::write_plan_files(dir, plan, samples, config.output.rate);
-      if (cmd.plot) io::plot_plan_folder(dir);
-    });
-    if (!cmd.quiet) {
-      app::print_plan_summary(stdout, plan);
-      std::printf("  wrote %s/{summary.json,plan.json,trajectory.csv,initial_trajectory.csv,knots.csv,"
-                  "iterations.csv,iteration_knots.csv,waypoints.csv}%s\n",
-                  cmd.output.c_str(), cmd.plot ? " and figures/" : "");
-    }
-    return kExitOk;
+    return write_plan_folder(cmd, config, plan,
+                             [&](const auto&) { app::print_plan_summary(stdout, plan); });
   }
   const Plan plan = plan_trajectory(config.plan);
-  const auto samples = sample(plan, config.output.rate);
-  io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
-    io::write_plan_files(dir, plan, samples, config.output.rate);
-    if (cmd.plot) io::plot_plan_folder(dir);
-  });
-  if (!cmd.quiet) {
-    print_plan_summary(stdout, plan, samples);
-    std::printf("  wrote %s/{summary.json,plan.json,trajectory.csv,initial_trajectory.csv,knots.csv,"
-                "iterations.csv,iteration_knots.csv}%s\n",
-                cmd.output.c_str(), cmd.plot ? " and figures/" : "");
-  }
-  return kExitOk;
+  return write_plan_folder(cmd, config, plan,
+                           [&](const auto& samples) { print_plan_summary(stdout, plan, samples); });
 }
 
 int run_plot(const std::string& dir) {
