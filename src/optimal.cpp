@@ -268,8 +268,9 @@ class Solver {
       // Scaling x at both ends of a stage by f scales x (linear) and u on it by
       // f, so speeds by sqrt(f) and accelerations by f: this also helps where
       // the excess is inside the stage and no limit binds at its ends.
-      const double f = std::min({1.0, 1.0 / (speed * speed), 1.0 / c.acceleration_ratio,
-                                 c.torque_ratio > 0.0 ? 1.0 / c.torque_ratio : 1.0}) /
+      const auto inverse = [](double ratio) { return ratio > 0.0 ? 1.0 / ratio : 1.0; };  // 0 binds nothing
+      const double f = std::min({1.0, inverse(speed * speed), inverse(c.acceleration_ratio),
+                                 inverse(c.torque_ratio)}) /
                        (1.0 + kTightenMargin);
       if (over(c.worst()) || fast) {
         ws_.tight_cap[i] = std::min(ws_.tight_cap[i], f * ws_.x[i]);
