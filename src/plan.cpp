@@ -41,9 +41,10 @@ Plan plan_trajectory(const PlanInput& input) {
   plan.initial = JointTrajectory(uniform_knot_times(input.knots.size(), input.tf), plan.knot_angles);
   plan.initial_peaks = peaks_of(plan.initial);
   // 3. Linear time scaling (eqs. 9-15).
-  plan.linear = linear_scaling(plan.initial, input.limits, input.linear_scaling);
-  plan.scaled =
-      JointTrajectory(scale_times(plan.initial.knot_times(), plan.linear.lambda), plan.knot_angles);
+  plan.linear = linear_scaling(plan.initial_peaks.max_velocity, plan.initial_peaks.max_acceleration,
+                               input.limits, input.linear_scaling);
+  // The spline refitted on lambda t is the old one in t / lambda (method.md 3).
+  plan.scaled = plan.initial.time_scaled(plan.linear.lambda);
   // 4. Nonlinear time scaling towards the profile (eqs. 16-21).
   if (input.profile) {
     plan.speed_fit = fit_speed_profile(input.arm, plan.knot_angles, plan.scaled.knot_times(),

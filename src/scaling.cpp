@@ -26,9 +26,14 @@ std::string_view to_string(LinearScalingVariant variant) {
 
 LinearScaling linear_scaling(const JointTrajectory& trajectory, const JointLimits& limits,
                              LinearScalingVariant variant) {
-  const Vec2 velocity_ratio = trajectory.max_abs_velocity().cwiseQuotient(limits.velocity);
-  const Vec2 acceleration_ratio =
-      trajectory.max_abs_acceleration().cwiseQuotient(limits.acceleration);
+  return linear_scaling(trajectory.max_abs_velocity(), trajectory.max_abs_acceleration(), limits,
+                        variant);
+}
+
+LinearScaling linear_scaling(const Vec2& max_velocity, const Vec2& max_acceleration,
+                             const JointLimits& limits, LinearScalingVariant variant) {
+  const Vec2 velocity_ratio = max_velocity.cwiseQuotient(limits.velocity);
+  const Vec2 acceleration_ratio = max_acceleration.cwiseQuotient(limits.acceleration);
   LinearScaling s;
   s.variant = variant;
   s.lambda1 = velocity_ratio.maxCoeff();

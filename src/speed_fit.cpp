@@ -101,8 +101,10 @@ double relative_errors(const std::vector<double>& speed, std::vector<double>& pr
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (profile_speed[i] < kZeroSpeed) profile_speed[i] = 0.0;
+    // Where both are 0 the difference is 0 too: dividing by 1 gives E_i = 0 with
+    // no branch, so the loop vectorizes.
     const double larger = std::max(speed[i], profile_speed[i]);
-    error[i] = larger == 0.0 ? 0.0 : (speed[i] - profile_speed[i]) / larger;
+    error[i] = (speed[i] - profile_speed[i]) / (larger > 0.0 ? larger : 1.0);
     sum += error[i] * error[i];
   }
   return std::sqrt(sum / static_cast<double>(n));
@@ -169,7 +171,8 @@ SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& 
     double lambda_sum = 0.0;
     for (std::size_t i = 0; i + 1 < n; ++i) {
       const double wanted = target[i] + target[i + 1];
-      lambda_bar[i] = wanted == 0.0 ? 1.0 : (speed[i] + speed[i + 1]) / wanted;
+      const double actual = speed[i] + speed[i + 1];
+      lambda_bar[i] = wanted > 0.0 ? actual / (wanted > 0.0 ? wanted : 1.0) : 1.0;
       lambda_sum += lambda_bar[i] * lambda_bar[i];
     }
     result.history.push_back({k, times.back() - times.front(), error_norm,

@@ -161,11 +161,29 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, BoundaryC
   const std::size_t pieces = x_.size() - 1;
   c_.resize(pieces);
   for (std::size_t i = 0; i < pieces; ++i) {
-    const double h = x_[i + 1] - x_[i];
-    const double chord = (y_[i + 1] - y_[i]) / h;
-    const double t = (slopes_[i] + slopes_[i + 1] - 2.0 * chord) / h;
-    c_[i] = {t / h, (chord - slopes_[i]) / h - t, slopes_[i], y_[i]};
+    const double inverse_h = 1.0 / (x_[i + 1] - x_[i]);  // one division a piece
+    const double chord = (y_[i + 1] - y_[i]) * inverse_h;
+    const double t = (slopes_[i] + slopes_[i + 1] - 2.0 * chord) * inverse_h;
+    c_[i] = {t * inverse_h, (chord - slopes_[i]) * inverse_h - t, slopes_[i], y_[i]};
   }
+}
+
+CubicSpline CubicSpline::scaled_in_x(double factor) const {
+  detail::require_positive("spline scale factor", factor);
+  // y(x / factor): the knots move to factor x_i, the k-th derivative scales by
+  // factor^-k. Exactly the spline a refit on the scaled knots gives (the end
+  // conditions scale the same way), without solving again.
+  CubicSpline out;
+  out.x_.resize(x_.size());
+  for (std::size_t i = 0; i < x_.size(); ++i) out.x_[i] = factor * x_[i];
+  out.y_ = y_;
+  const double f1 = 1.0 / factor, f2 = f1 * f1, f3 = f2 * f1;
+  out.slopes_.resize(slopes_.size());
+  for (std::size_t i = 0; i < slopes_.size(); ++i) out.slopes_[i] = slopes_[i] * f1;
+  out.c_.resize(c_.size());
+  for (std::size_t i = 0; i < c_.size(); ++i)
+    out.c_[i] = {c_[i][0] * f3, c_[i][1] * f2, c_[i][2] * f1, c_[i][3]};
+  return out;
 }
 
 std::size_t CubicSpline::piece_of(double x) const {

@@ -22,6 +22,13 @@ JointTrajectory::JointTrajectory(std::vector<double> knot_times,
   }
 }
 
+JointTrajectory JointTrajectory::time_scaled(double lambda) const {
+  JointTrajectory out;
+  for (std::size_t j = 0; j < 2; ++j) out.splines_[j] = splines_[j].scaled_in_x(lambda);
+  out.knot_times_ = out.splines_[0].x();
+  return out;
+}
+
 Vec2 JointTrajectory::position(double t) const { return {splines_[0](t, 0), splines_[1](t, 0)}; }
 Vec2 JointTrajectory::velocity(double t) const { return {splines_[0](t, 1), splines_[1](t, 1)}; }
 Vec2 JointTrajectory::acceleration(double t) const {

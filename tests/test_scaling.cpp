@@ -99,6 +99,24 @@ TEST(LinearScaling, RefittedSplineEqualsTheOldOneInScaledTime) {
   }
 }
 
+TEST(LinearScaling, TimeScaledTrajectoryEqualsTheRefit) {
+  // The plan scales the initial spline instead of fitting again: the two agree.
+  const auto initial = fast_trajectory(3.0);
+  constexpr double lambda = 4.7;
+  const JointTrajectory refit(scale_times(initial.knot_times(), lambda), wavy_angles());
+  const JointTrajectory scaled = initial.time_scaled(lambda);
+  ASSERT_EQ(scaled.knot_times().size(), refit.knot_times().size());
+  for (std::size_t i = 0; i < refit.knot_times().size(); ++i)
+    EXPECT_NEAR(scaled.knot_times()[i], refit.knot_times()[i], 1e-13 * lambda * 3.0);
+  for (double t = 0.0; t <= lambda * 3.0; t += 0.37) {
+    EXPECT_LT((scaled.position(t) - refit.position(t)).norm(), 1e-12) << t;
+    EXPECT_LT((scaled.velocity(t) - refit.velocity(t)).norm(), 1e-12) << t;
+    EXPECT_LT((scaled.acceleration(t) - refit.acceleration(t)).norm(), 1e-12) << t;
+  }
+  EXPECT_NEAR(scaled.max_abs_acceleration()[0], refit.max_abs_acceleration()[0], 1e-12);
+  EXPECT_THROW(initial.time_scaled(0.0), InputError);
+}
+
 TEST(JointLimits, NonPositiveLimitIsAnError) {
   JointLimits limits;
   limits.acceleration[1] = 0.0;

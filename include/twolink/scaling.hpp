@@ -27,6 +27,10 @@ struct LinearScaling {
 LinearScaling linear_scaling(const JointTrajectory& trajectory, const JointLimits& limits,
                              LinearScalingVariant variant);
 
+/// The same from the trajectory's peaks max |phi_j'| and max |phi_j''|.
+LinearScaling linear_scaling(const Vec2& max_velocity, const Vec2& max_acceleration,
+                             const JointLimits& limits, LinearScalingVariant variant);
+
 /// Every knot time multiplied by lambda.
 std::vector<double> scale_times(const std::vector<double>& knot_times, double lambda);
 

@@ -55,6 +55,11 @@ class CubicSpline {
   /// max over the whole spline of |derivative of order 1 or 2|.
   double max_abs_derivative(int order) const;
 
+  /// The spline of y(x / factor), factor > 0: the same as refitting on the knots
+  /// factor x_i when the end conditions are zero slopes or curvatures or
+  /// not-a-knot (time scaling of a trajectory).
+  CubicSpline scaled_in_x(double factor) const;
+
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
   /// y'(x_i): the slopes solved for at the knots.

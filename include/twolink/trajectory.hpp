@@ -15,6 +15,9 @@ class JointTrajectory {
   /// knot_times strictly increasing, one per knot angle. Fits both splines.
   JointTrajectory(std::vector<double> knot_times, const std::vector<Vec2>& knot_angles);
 
+  /// The same motion, `lambda` times slower: phi(t / lambda) (paper eq. 15).
+  JointTrajectory time_scaled(double lambda) const;
+
   Vec2 position(double t) const;      // [rad]
   Vec2 velocity(double t) const;      // [rad/s]
   Vec2 acceleration(double t) const;  // [rad/s^2]
