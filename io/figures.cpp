@@ -803,8 +803,8 @@ Figure comparison_figure(const PlanFolder& p61, const PlanFolder& p121) {
       "{1}, \\\n"
       "  '' index '[paper N=121]' using 1:2 with lines lc rgb \"#d35400\" lw 2 dt (6,4) title "
       "{2}\n",
-      f.name, q(fmt::format("paper, N = 61: ≈ {}", num(r61))),
-      q(fmt::format("paper, N = 121: ≈ {}", num(r121))));
+      f.name, q(fmt::format("paper, N=61: {}", num(r61))),
+      q(fmt::format("paper, N=121: {}", num(r121))));
   f.body = b;
   return f;
 }
