@@ -43,8 +43,8 @@ std::string iteration_knots_csv(const Plan& plan) {
   std::string csv = std::string(kIterationKnotsHeader) + "\n";
   if (!plan.speed_fit || !plan.input.profile) return csv;
   for (const auto& it : plan.speed_fit->history) {
-    const KnotSpeedError e =
-        knot_speed_error(plan.input.arm, plan.knot_angles, it.knot_times, *plan.input.profile);
+    // The fit kept each iteration's knot speeds: only the profile side is new.
+    const KnotSpeedError e = knot_speed_error(it.knot_speeds, it.knot_times, *plan.input.profile);
     const double t0 = it.knot_times.front();
     for (std::size_t i = 0; i < it.knot_times.size(); ++i)
       csv += fmt::format("{},{},{},{},{},{}\n", it.iteration, i + 1, it.knot_times[i] - t0,
