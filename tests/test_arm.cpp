@@ -2,6 +2,7 @@
 // differences, the workspace checks with their messages, phi1 unwrapping.
 #include <twolink/arm.hpp>
 
+#include "input_error.hpp"
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -134,12 +135,7 @@ TEST(Arm, ShoulderAngleIsUnwrappedAlongThePath) {
 TEST(Arm, ValidateNamesTheParameter) {
   ArmParams arm;
   arm.l2 = -1.0;
-  try {
-    validate(arm);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "arm.l2 must be positive, got -1");
-  }
+  EXPECT_EQ(test::input_error_message([&] { validate(arm); }), "arm.l2 must be positive, got -1");
   arm = {};
   arm.mb = -0.5;
   EXPECT_THROW(validate(arm), InputError);

@@ -2,6 +2,7 @@
 // scaled spline; with `tight` the binding limit holds with equality.
 #include <twolink/twolink.hpp>
 
+#include "input_error.hpp"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -120,12 +121,8 @@ TEST(LinearScaling, TimeScaledTrajectoryEqualsTheRefit) {
 TEST(JointLimits, NonPositiveLimitIsAnError) {
   JointLimits limits;
   limits.acceleration[1] = 0.0;
-  try {
-    validate(limits);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "limits.acceleration[1] (joint 2) must be positive, got 0");
-  }
+  EXPECT_EQ(test::input_error_message([&] { validate(limits); }),
+            "limits.acceleration[1] (joint 2) must be positive, got 0");
   limits = {};
   limits.velocity[0] = std::nan("");
   EXPECT_THROW(validate(limits), InputError);

@@ -3,6 +3,7 @@
 // update with its clamps, and the selection rule.
 #include <twolink/twolink.hpp>
 
+#include "input_error.hpp"
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -34,12 +35,7 @@ TEST(SpeedProfile, LinearInTimeBetweenBreakpointKnots) {
 
 TEST(SpeedProfile, ValidationNamesTheBreakpoint) {
   const auto message = [](const SpeedProfile& p, std::size_t n) {
-    try {
-      validate(p, n);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return test::input_error_message([&] { validate(p, n); });
   };
   EXPECT_THAT(message({{{2, 0.0}, {7, 0.0}}}, 7), HasSubstr("must start at knot 1"));
   EXPECT_THAT(message({{{1, 0.0}, {6, 0.0}}}, 7), HasSubstr("must end at the last knot 7"));
@@ -136,12 +132,8 @@ TEST(SpeedFit, OptionsValidation) {
   EXPECT_THROW(validate(o), InputError);
   o = {};
   o.clamp = {1.5, 4.0};
-  try {
-    validate(o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "speed_fit.clamp [1.5, 4] must contain 1");
-  }
+  EXPECT_EQ(test::input_error_message([&] { validate(o); }),
+            "speed_fit.clamp [1.5, 4] must contain 1");
   o = {};
   o.first_clamp = {-0.5, 1.5};
   EXPECT_THROW(validate(o), InputError);
