@@ -36,8 +36,7 @@ namespace {
 class KnotSpeedEvaluator {
  public:
   KnotSpeedEvaluator(const ArmParams& arm, const std::vector<Vec2>& knot_angles)
-      : angles_(knot_angles), diag_(knot_angles.size()), inverse_diag_(knot_angles.size()),
-        upper_(knot_angles.size()),
+      : angles_(knot_angles), inverse_diag_(knot_angles.size()), upper_(knot_angles.size()),
         rhs_(knot_angles.size()) {
     jacobians_.reserve(knot_angles.size());
     for (const Vec2& phi : knot_angles) jacobians_.push_back(jacobian(arm, phi));
@@ -47,11 +46,10 @@ class KnotSpeedEvaluator {
   void speeds(const std::vector<double>& t, std::vector<double>& speed) {
     const std::size_t m = angles_.size() - 1;  // index of the last knot
     speed.assign(m + 1, 0.0);                  // rest at both ends: phi'_0 = phi'_m = 0
-    // Row 0 is s_0 = 0: diagonal 1, upper 0, right-hand side 0.
-    // Divisions dominate this loop: each step takes two reciprocals and multiplies.
+    // Row 0 is s_0 = 0: diagonal 1, upper 0, right-hand side 0. Each step waits
+    // for the previous pivot's reciprocal; back substitution only multiplies.
     double dx_previous = t[1] - t[0];
     Vec2 chord_previous = (angles_[1] - angles_[0]) / dx_previous;
-    diag_[0] = 1.0;
     inverse_diag_[0] = 1.0;
     upper_[0] = 0.0;
     rhs_[0].setZero();
@@ -59,8 +57,7 @@ class KnotSpeedEvaluator {
       const double dx = t[i + 1] - t[i];
       const Vec2 chord = (angles_[i + 1] - angles_[i]) * (1.0 / dx);
       const double factor = dx * inverse_diag_[i - 1];
-      diag_[i] = 2.0 * (dx_previous + dx) - factor * upper_[i - 1];
-      inverse_diag_[i] = 1.0 / diag_[i];
+      inverse_diag_[i] = 1.0 / (2.0 * (dx_previous + dx) - factor * upper_[i - 1]);
       upper_[i] = dx_previous;
       rhs_[i] = 3.0 * (dx * chord_previous + dx_previous * chord) - factor * rhs_[i - 1];
       dx_previous = dx;
@@ -78,7 +75,7 @@ class KnotSpeedEvaluator {
  private:
   std::vector<Vec2> angles_;
   std::vector<Mat2> jacobians_;
-  std::vector<double> diag_, inverse_diag_, upper_;  // the eliminated tridiagonal matrix
+  std::vector<double> inverse_diag_, upper_;  // the eliminated tridiagonal matrix
   std::vector<Vec2> rhs_;             // eliminated right-hand sides, both joints
 };
 
@@ -101,10 +98,8 @@ double relative_errors(const std::vector<double>& speed, std::vector<double>& pr
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (profile_speed[i] < kZeroSpeed) profile_speed[i] = 0.0;
-    // Where both are 0 the difference is 0 too: dividing by 1 gives E_i = 0 with
-    // no branch, so the loop vectorizes.
     const double larger = std::max(speed[i], profile_speed[i]);
-    error[i] = (speed[i] - profile_speed[i]) / (larger > 0.0 ? larger : 1.0);
+    error[i] = larger == 0.0 ? 0.0 : (speed[i] - profile_speed[i]) / larger;  // both at rest
     sum += error[i] * error[i];
   }
   return std::sqrt(sum / static_cast<double>(n));
@@ -171,8 +166,7 @@ SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& 
     double lambda_sum = 0.0;
     for (std::size_t i = 0; i + 1 < n; ++i) {
       const double wanted = target[i] + target[i + 1];
-      const double actual = speed[i] + speed[i + 1];
-      lambda_bar[i] = wanted > 0.0 ? actual / (wanted > 0.0 ? wanted : 1.0) : 1.0;
+      lambda_bar[i] = wanted == 0.0 ? 1.0 : (speed[i] + speed[i + 1]) / wanted;
       lambda_sum += lambda_bar[i] * lambda_bar[i];
     }
     result.history.push_back({k, times.back() - times.front(), error_norm,

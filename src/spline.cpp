@@ -36,15 +36,14 @@ void check_data(const std::vector<double>& x, const std::vector<double>& y) {
 // The knot slopes, by the same equations as scipy.interpolate.CubicSpline: row i
 // of the tridiagonal system is lower_i s_{i-1} + diag_i s_i + upper_i s_{i+1} = rhs_i,
 // solved by the Thomas algorithm. The elimination factors depend on x only and are
-// shared by all columns. This runs in every speed-fit iteration: plain loops, no
-// allocation once the workspace has grown.
+// shared by all columns; no allocation once the workspace has grown.
 void cubic_spline_slopes(const std::vector<double>& x, const Eigen::Ref<const Eigen::MatrixXd>& y,
                          BoundaryCondition start, BoundaryCondition end,
                          Eigen::Ref<Eigen::MatrixXd> slopes, SplineWorkspace& ws) {
   const std::size_t n = x.size();
   const std::size_t m = n - 1;  // index of the last knot
   ws.dx.resize(m);
-  double* __restrict dx = ws.dx.data();
+  double* dx = ws.dx.data();
   for (std::size_t i = 0; i < m; ++i) dx[i] = x[i + 1] - x[i];
 
   // Three points with not-a-knot at both ends: the parabola through them.
@@ -68,9 +67,9 @@ void cubic_spline_slopes(const std::vector<double>& x, const Eigen::Ref<const Ei
   ws.factor.resize(n);
   ws.diag.resize(n);
   ws.upper.resize(n);
-  double* __restrict factor = ws.factor.data();
-  double* __restrict diag = ws.diag.data();
-  double* __restrict upper = ws.upper.data();
+  double* factor = ws.factor.data();
+  double* diag = ws.diag.data();
+  double* upper = ws.upper.data();
   if (slope_start) {
     diag[0] = 1.0;
     upper[0] = 0.0;
@@ -101,8 +100,8 @@ void cubic_spline_slopes(const std::vector<double>& x, const Eigen::Ref<const Ei
   diag[m] -= factor[m] * upper[m - 1];
 
   for (Eigen::Index c = 0; c < y.cols(); ++c) {
-    const double* __restrict yc = y.col(c).data();
-    double* __restrict r = slopes.col(c).data();
+    const double* yc = y.col(c).data();
+    double* r = slopes.col(c).data();
     const auto chord = [&](std::size_t i) { return (yc[i + 1] - yc[i]) / dx[i]; };
     if (chord_start) {
       r[0] = chord(0);

@@ -89,7 +89,7 @@ struct SplineWorkspace {
 /// Knot slopes of several splines that share x and the end condition types: one
 /// spline per column of y (N x k), slopes written to `slopes` (N x k). The
 /// tridiagonal matrix depends on x only, so it is factored once for all columns;
-/// no allocation once `workspace` has grown to N. Used in the speed-fit loop.
+/// no allocation once `workspace` has grown to N.
 void cubic_spline_slopes(const std::vector<double>& x, const Eigen::Ref<const Eigen::MatrixXd>& y,
                          BoundaryCondition start, BoundaryCondition end,
                          Eigen::Ref<Eigen::MatrixXd> slopes, SplineWorkspace& workspace);
