@@ -38,6 +38,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/twolink/
 add_library(twolink
   src/arm.cpp
   src/spline.cpp
+  src/rest_spline.cpp
   src/trajectory.cpp
   src/path.cpp
   src/profile.cpp

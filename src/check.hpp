@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace twolink::detail {
 
@@ -41,6 +42,24 @@ template <class Item>
 void require_non_negative(const Item& item, double value) {
   require_finite(item, value);
   if (value < 0.0) throw InputError(name_of(item) + " must be non-negative, got " + num(value));
+}
+
+/// Spline data: equal sizes, at least 2 points, finite, x strictly increasing.
+inline void check_spline_data(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size())
+    throw InputError("spline: x has " + std::to_string(x.size()) + " values but y has " +
+                     std::to_string(y.size()));
+  if (x.size() < 2)
+    throw InputError("spline: needs at least 2 points, got " + std::to_string(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    // Names are built only on failure: this check runs in every refit.
+    if (!std::isfinite(x[i])) require_finite("spline x[" + std::to_string(i) + "]", x[i]);
+    if (!std::isfinite(y[i])) require_finite("spline y[" + std::to_string(i) + "]", y[i]);
+    if (i > 0 && !(x[i] > x[i - 1]))
+      throw InputError("spline: x must strictly increase, but x[" + std::to_string(i) +
+                       "] = " + num(x[i]) + " <= x[" + std::to_string(i - 1) +
+                       "] = " + num(x[i - 1]));
+  }
 }
 
 }  // namespace twolink::detail

@@ -3,6 +3,7 @@
 #include <twolink/spline.hpp>
 
 #include "check.hpp"
+#include "rest_spline.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,55 +29,29 @@ void validate(const SpeedFitOptions& options) {
 namespace {
 
 // Tip speeds at the knots for changing knot times: the hot loop of the fit.
-// The knot angles never change, so their Jacobians are computed once. The knot
-// slopes phi'_i come from the clamped splines' tridiagonal system, solved here for
-// both joints in one pass: the equations of cubic_spline_slopes with zero end
-// slopes, without its generality (tests/test_speed_fit.cpp checks the two agree
-// to round-off).
+// The knot angles never change, so their Jacobians are computed once.
 class KnotSpeedEvaluator {
  public:
   KnotSpeedEvaluator(const ArmParams& arm, const std::vector<Vec2>& knot_angles)
-      : angles_(knot_angles), inverse_diag_(knot_angles.size()), upper_(knot_angles.size()),
-        rhs_(knot_angles.size()) {
+      : solver_(knot_angles) {
     jacobians_.reserve(knot_angles.size());
     for (const Vec2& phi : knot_angles) jacobians_.push_back(jacobian(arm, phi));
   }
 
   /// vb_i into `speed` (resized to N).
   void speeds(const std::vector<double>& t, std::vector<double>& speed) {
-    const std::size_t m = angles_.size() - 1;  // index of the last knot
-    speed.assign(m + 1, 0.0);                  // rest at both ends: phi'_0 = phi'_m = 0
-    // Row 0 is s_0 = 0: diagonal 1, upper 0, right-hand side 0. Each step waits
-    // for the previous pivot's reciprocal; back substitution only multiplies.
-    double dx_previous = t[1] - t[0];
-    Vec2 chord_previous = (angles_[1] - angles_[0]) / dx_previous;
-    inverse_diag_[0] = 1.0;
-    upper_[0] = 0.0;
-    rhs_[0].setZero();
-    for (std::size_t i = 1; i < m; ++i) {
-      const double dx = t[i + 1] - t[i];
-      const Vec2 chord = (angles_[i + 1] - angles_[i]) * (1.0 / dx);
-      const double factor = dx * inverse_diag_[i - 1];
-      inverse_diag_[i] = 1.0 / (2.0 * (dx_previous + dx) - factor * upper_[i - 1]);
-      upper_[i] = dx_previous;
-      rhs_[i] = 3.0 * (dx * chord_previous + dx_previous * chord) - factor * rhs_[i - 1];
-      dx_previous = dx;
-      chord_previous = chord;
-    }
-    // Back substitution from s_m = 0, the tip speed |J_i s_i| on the way.
-    Vec2 next = Vec2::Zero();
-    for (std::size_t i = m; i-- > 1;) {
-      next = (rhs_[i] - upper_[i] * next) * inverse_diag_[i];
-      const double v = (jacobians_[i] * next).norm();
+    solver_.knot_velocities(t, velocities_);
+    speed.resize(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double v = (jacobians_[i] * velocities_[i]).norm();
       speed[i] = v < kZeroSpeed ? 0.0 : v;
     }
   }
 
  private:
-  std::vector<Vec2> angles_;
+  detail::RestSplineSolver solver_;
   std::vector<Mat2> jacobians_;
-  std::vector<double> inverse_diag_, upper_;  // the eliminated tridiagonal matrix
-  std::vector<Vec2> rhs_;             // eliminated right-hand sides, both joints
+  std::vector<Vec2> velocities_;
 };
 
 }  // namespace

@@ -11,26 +11,7 @@
 namespace twolink {
 
 namespace {
-
 using Type = BoundaryCondition::Type;
-
-void check_data(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() != y.size())
-    throw InputError("spline: x has " + std::to_string(x.size()) + " values but y has " +
-                     std::to_string(y.size()));
-  if (x.size() < 2)
-    throw InputError("spline: needs at least 2 points, got " + std::to_string(x.size()));
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    // Names are built only on failure: this check runs in every refit.
-    if (!std::isfinite(x[i])) detail::require_finite("spline x[" + std::to_string(i) + "]", x[i]);
-    if (!std::isfinite(y[i])) detail::require_finite("spline y[" + std::to_string(i) + "]", y[i]);
-    if (i > 0 && !(x[i] > x[i - 1]))
-      throw InputError("spline: x must strictly increase, but x[" + std::to_string(i) +
-                       "] = " + detail::num(x[i]) + " <= x[" + std::to_string(i - 1) +
-                       "] = " + detail::num(x[i - 1]));
-  }
-}
-
 }  // namespace
 
 // The knot slopes, by the same equations as scipy.interpolate.CubicSpline: row i
@@ -137,7 +118,7 @@ void cubic_spline_slopes(const std::vector<double>& x, const Eigen::Ref<const Ei
 
 std::vector<double> cubic_spline_slopes(const std::vector<double>& x, const std::vector<double>& y,
                                         BoundaryCondition start, BoundaryCondition end) {
-  check_data(x, y);
+  detail::check_spline_data(x, y);
   std::vector<double> slopes(x.size());
   SplineWorkspace ws;
   cubic_spline_slopes(x, Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size())),
@@ -149,7 +130,7 @@ std::vector<double> cubic_spline_slopes(const std::vector<double>& x, const std:
 CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, BoundaryCondition start,
                          BoundaryCondition end)
     : x_(std::move(x)), y_(std::move(y)) {
-  check_data(x_, y_);
+  detail::check_spline_data(x_, y_);
   detail::require_finite("spline start condition value", start.value);
   detail::require_finite("spline end condition value", end.value);
   slopes_.resize(x_.size());
@@ -157,6 +138,27 @@ CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y, BoundaryC
   const auto count = static_cast<Eigen::Index>(x_.size());
   cubic_spline_slopes(x_, Eigen::Map<const Eigen::VectorXd>(y_.data(), count), start, end,
                       Eigen::Map<Eigen::VectorXd>(slopes_.data(), count), workspace);
+  build_coefficients();
+}
+
+CubicSpline CubicSpline::hermite(std::vector<double> x, std::vector<double> y,
+                                 std::vector<double> slopes) {
+  detail::check_spline_data(x, y);
+  if (slopes.size() != x.size())
+    throw InputError("spline: x has " + std::to_string(x.size()) + " values but slopes has " +
+                     std::to_string(slopes.size()));
+  for (std::size_t i = 0; i < slopes.size(); ++i)
+    if (!std::isfinite(slopes[i]))
+      detail::require_finite("spline slope[" + std::to_string(i) + "]", slopes[i]);
+  CubicSpline out;
+  out.x_ = std::move(x);
+  out.y_ = std::move(y);
+  out.slopes_ = std::move(slopes);
+  out.build_coefficients();
+  return out;
+}
+
+void CubicSpline::build_coefficients() {
   const std::size_t pieces = x_.size() - 1;
   c_.resize(pieces);
   for (std::size_t i = 0; i < pieces; ++i) {

@@ -1,6 +1,7 @@
 #include <twolink/trajectory.hpp>
 
 #include "check.hpp"
+#include "rest_spline.hpp"
 
 #include <string>
 
@@ -12,13 +13,22 @@ JointTrajectory::JointTrajectory(std::vector<double> knot_times,
   if (knot_times_.size() != knot_angles.size())
     throw InputError("trajectory: " + std::to_string(knot_times_.size()) + " knot times for " +
                      std::to_string(knot_angles.size()) + " knot angles");
+  std::array<std::vector<double>, 2> angle;
   for (int j = 0; j < 2; ++j) {
-    std::vector<double> angle(knot_angles.size());
-    for (std::size_t i = 0; i < angle.size(); ++i) angle[i] = knot_angles[i][j];
-    // Clamped ends: the arm starts and ends at rest.
+    angle[j].resize(knot_angles.size());
+    for (std::size_t i = 0; i < knot_angles.size(); ++i) angle[j][i] = knot_angles[i][j];
+  }
+  // The solve below divides by the knot intervals: check the data first.
+  detail::check_spline_data(knot_times_, angle[0]);
+  detail::check_spline_data(knot_times_, angle[1]);
+  // Clamped ends, both joints in one solve: the arm starts and ends at rest.
+  std::vector<Vec2> velocities;
+  detail::RestSplineSolver(knot_angles).knot_velocities(knot_times_, velocities);
+  for (int j = 0; j < 2; ++j) {
+    std::vector<double> slopes(velocities.size());
+    for (std::size_t i = 0; i < slopes.size(); ++i) slopes[i] = velocities[i][j];
     splines_[static_cast<std::size_t>(j)] =
-        CubicSpline(knot_times_, std::move(angle), BoundaryCondition::clamped(),
-                    BoundaryCondition::clamped());
+        CubicSpline::hermite(knot_times_, std::move(angle[j]), std::move(slopes));
   }
 }
 

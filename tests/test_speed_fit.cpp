@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace {
@@ -143,23 +144,47 @@ TEST(SpeedFit, OptionsValidation) {
 
 namespace {
 
-// The fit's own two-joint solver must agree with the general spline to round-off.
-TEST(SpeedFit, KnotSpeedsEqualTheGeneralSpline) {
+// The fit's own two-joint solver must agree with the general spline solve (the one
+// checked against scipy) to round-off, also where its continuants need rescaling:
+// many knots with short intervals make them grow, long intervals make them shrink.
+void expect_knot_speeds_of_general_spline(int knots, double dt) {
   const twolink::ArmParams arm;
   std::vector<twolink::Vec2> phi;
   std::vector<double> t{0.0};
-  for (int i = 0; i < 17; ++i) {
+  for (int i = 0; i < knots; ++i) {
     phi.emplace_back(0.3 * std::sin(0.7 * i), 1.0 + 0.4 * std::cos(0.5 * i));
-    if (i > 0) t.push_back(t.back() + 0.2 + 0.1 * (i % 3));
+    if (i > 0) t.push_back(t.back() + dt * (1.0 + 0.5 * (i % 3)));
   }
-  const twolink::JointTrajectory traj(t, phi);
+  std::array<std::vector<double>, 2> slopes;
+  for (int j = 0; j < 2; ++j) {
+    std::vector<double> angle;
+    for (const auto& p : phi) angle.push_back(p[j]);
+    slopes[j] = twolink::cubic_spline_slopes(t, angle, twolink::BoundaryCondition::clamped(),
+                                             twolink::BoundaryCondition::clamped());
+  }
   const auto speeds = twolink::knot_tip_speeds(arm, phi, t);
+  const twolink::JointTrajectory trajectory(t, phi);
   for (std::size_t i = 0; i < t.size(); ++i) {
-    const twolink::Vec2 dphi{traj.joint(0).knot_slopes()[i], traj.joint(1).knot_slopes()[i]};
+    const twolink::Vec2 dphi{slopes[0][i], slopes[1][i]};
     const double expected = twolink::tip_velocity(arm, phi[i], dphi).norm();
     if (expected < twolink::kZeroSpeed) EXPECT_EQ(speeds[i], 0.0) << "knot " << i + 1;
-    else EXPECT_NEAR(speeds[i], expected, 1e-14 * expected) << "knot " << i + 1;
+    else EXPECT_NEAR(speeds[i], expected, 1e-12 * expected) << "knot " << i + 1;
+    for (int j = 0; j < 2; ++j)  // the trajectory's splines use the same solver
+      EXPECT_NEAR(trajectory.joint(j).knot_slopes()[i], dphi[j], 1e-12 * dphi.norm() + 1e-300)
+          << "knot " << i + 1 << ", joint " << j + 1;
   }
+}
+
+TEST(SpeedFit, KnotSpeedsEqualTheGeneralSpline) { expect_knot_speeds_of_general_spline(17, 0.2); }
+TEST(SpeedFit, KnotSpeedsEqualTheGeneralSplineOnShortIntervals) {
+  expect_knot_speeds_of_general_spline(2001, 1e-3);
+}
+TEST(SpeedFit, KnotSpeedsEqualTheGeneralSplineOnLongIntervals) {
+  expect_knot_speeds_of_general_spline(2001, 50.0);
+}
+TEST(SpeedFit, KnotSpeedsOfThreeAndTwoKnots) {
+  expect_knot_speeds_of_general_spline(3, 0.5);
+  expect_knot_speeds_of_general_spline(2, 0.5);
 }
 
 }  // namespace

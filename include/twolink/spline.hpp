@@ -44,6 +44,12 @@ class CubicSpline {
               BoundaryCondition start = BoundaryCondition::clamped(),
               BoundaryCondition end = BoundaryCondition::clamped());
 
+  /// The piecewise cubic with y(x_i) = y_i and y'(x_i) = slopes_i (a cubic Hermite
+  /// spline, as scipy's CubicHermiteSpline): twice continuously differentiable
+  /// when the slopes come from a spline solve, as in JointTrajectory.
+  static CubicSpline hermite(std::vector<double> x, std::vector<double> y,
+                             std::vector<double> slopes);
+
   /// The derivative of order `derivative` (0..3) at x.
   double operator()(double x, int derivative = 0) const;
   /// The same over many x at once.
@@ -71,6 +77,7 @@ class CubicSpline {
 
  private:
   PieceExtrema piece_derivative_extrema(std::size_t piece, int order) const;
+  void build_coefficients();  // c_ from x_, y_, slopes_
 
   std::vector<double> x_, y_, slopes_;
   std::vector<std::array<double, 4>> c_;

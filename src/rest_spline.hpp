@@ -1,0 +1,27 @@
+// The knot velocities of the paper's joint splines (eq. 8): clamped cubic splines
+// with zero end slopes, so the arm starts and ends at rest. Both joints are solved
+// together, and fast, because the speed fit solves this system once per iteration.
+#pragma once
+
+#include <twolink/types.hpp>
+
+#include <vector>
+
+namespace twolink::detail {
+
+class RestSplineSolver {
+ public:
+  explicit RestSplineSolver(const std::vector<Vec2>& knot_angles);
+
+  /// phi'_i at every knot (resized to N; phi'_0 = phi'_{N-1} = 0). knot_times
+  /// must hold N strictly increasing values: callers have validated them.
+  void knot_velocities(const std::vector<double>& knot_times, std::vector<Vec2>& velocities);
+
+ private:
+  std::vector<Vec2> steps_;          // 3 (phi_{i+1} - phi_i)
+  std::vector<double> inverse_dt_;   // 1 / (t_{i+1} - t_i)
+  std::vector<double> back_factor_;  // s_i = back_rhs_i - back_factor_i s_{i+1}
+  std::vector<Vec2> back_rhs_;
+};
+
+}  // namespace twolink::detail
