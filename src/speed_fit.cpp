@@ -5,6 +5,8 @@
 #include "check.hpp"
 #include "rest_spline.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,11 +43,13 @@ class KnotSpeedEvaluator {
   /// vb_i into `speed` (resized to N).
   void speeds(const std::vector<double>& t, std::vector<double>& speed) {
     solver_.knot_velocities(t, velocities_);
-    speed.resize(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const double v = (jacobians_[i] * velocities_[i]).norm();
-      speed[i] = v < kZeroSpeed ? 0.0 : v;
-    }
+    const std::size_t n = t.size();
+    speed.resize(n);
+    for (std::size_t i = 0; i < n; ++i) speed[i] = (jacobians_[i] * velocities_[i]).squaredNorm();
+    // Square roots two at a time (Eigen's packet sqrt), then the rest threshold.
+    auto v = Eigen::Map<Eigen::ArrayXd>(speed.data(), static_cast<Eigen::Index>(n));
+    v = v.sqrt();
+    for (double& x : speed) x = x < kZeroSpeed ? 0.0 : x;
   }
 
  private:
@@ -66,17 +70,20 @@ std::vector<double> knot_tip_speeds(const ArmParams& arm, const std::vector<Vec2
 namespace {
 
 // E_i into `error`; returns error_norm. Profile speeds below kZeroSpeed are zeroed.
+// Written so that the compiler vectorizes it: both speeds are 0 or at least
+// kZeroSpeed, so max(vb, vbs, kZeroSpeed) is max(vb, vbs) except where both are
+// at rest, and there the numerator, hence E_i, is 0.
 double relative_errors(const std::vector<double>& speed, std::vector<double>& profile_speed,
                        std::vector<double>& error) {
   const std::size_t n = speed.size();
   error.resize(n);
-  double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (profile_speed[i] < kZeroSpeed) profile_speed[i] = 0.0;
-    const double larger = std::max(speed[i], profile_speed[i]);
-    error[i] = larger == 0.0 ? 0.0 : (speed[i] - profile_speed[i]) / larger;  // both at rest
-    sum += error[i] * error[i];
+    const double wanted = profile_speed[i] < kZeroSpeed ? 0.0 : profile_speed[i];
+    profile_speed[i] = wanted;
+    error[i] = (speed[i] - wanted) / std::max(std::max(speed[i], wanted), kZeroSpeed);
   }
+  double sum = 0.0;
+  for (double e : error) sum += e * e;
   return std::sqrt(sum / static_cast<double>(n));
 }
 
@@ -138,12 +145,13 @@ SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& 
     profile_speeds_at_knots(profile, times, target);
     const double error_norm = relative_errors(speed, target, error);
     // lambda_bar_i = (vb_i + vb_{i+1}) / (vbs_i + vbs_{i+1}): eqs. 16-17 combined.
+    // The same bound on the denominator; lambda_bar_i = 1 where vbs_i + vbs_{i+1} = 0.
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      lambda_bar[i] = (speed[i] + speed[i + 1]) / std::max(target[i] + target[i + 1], kZeroSpeed);
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      lambda_bar[i] = target[i] + target[i + 1] == 0.0 ? 1.0 : lambda_bar[i];
     double lambda_sum = 0.0;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      const double wanted = target[i] + target[i + 1];
-      lambda_bar[i] = wanted == 0.0 ? 1.0 : (speed[i] + speed[i + 1]) / wanted;
-      lambda_sum += lambda_bar[i] * lambda_bar[i];
-    }
+    for (double l : lambda_bar) lambda_sum += l * l;
     result.history.push_back({k, times.back() - times.front(), error_norm,
                               std::sqrt(lambda_sum / static_cast<double>(n - 1)), times, speed});
     if (k == options.iterations) break;
