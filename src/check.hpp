@@ -51,10 +51,15 @@ inline void check_spline_data(const std::vector<double>& x, const std::vector<do
                      std::to_string(y.size()));
   if (x.size() < 2)
     throw InputError("spline: needs at least 2 points, got " + std::to_string(x.size()));
+  // One branch-free pass for the usual case (this check runs in every refit);
+  // only bad data walks the points again to name the first bad one.
+  bool ok = true;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    ok &= std::isfinite(x[i]) & std::isfinite(y[i]) & (i == 0 || x[i] > x[i - 1]);
+  if (ok) return;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    // Names are built only on failure: this check runs in every refit.
-    if (!std::isfinite(x[i])) require_finite("spline x[" + std::to_string(i) + "]", x[i]);
-    if (!std::isfinite(y[i])) require_finite("spline y[" + std::to_string(i) + "]", y[i]);
+    require_finite([&] { return "spline x[" + std::to_string(i) + "]"; }, x[i]);
+    require_finite([&] { return "spline y[" + std::to_string(i) + "]"; }, y[i]);
     if (i > 0 && !(x[i] > x[i - 1]))
       throw InputError("spline: x must strictly increase, but x[" + std::to_string(i) +
                        "] = " + num(x[i]) + " <= x[" + std::to_string(i - 1) +

@@ -2,12 +2,13 @@
 
 namespace twolink::detail {
 
-RestSplineSolver::RestSplineSolver(const std::vector<Vec2>& knot_angles)
-    : inverse_dt_(knot_angles.size()), back_factor_(knot_angles.size()),
-      back_rhs_(knot_angles.size()) {
-  steps_.reserve(knot_angles.size());
-  for (std::size_t i = 0; i + 1 < knot_angles.size(); ++i)
-    steps_.push_back(3.0 * (knot_angles[i + 1] - knot_angles[i]));
+void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
+  const std::size_t n = knot_angles.size();
+  inverse_dt_.resize(n);
+  back_factor_.resize(n);
+  back_rhs_.resize(n);
+  steps_.resize(n);
+  for (std::size_t i = 0; i + 1 < n; ++i) steps_[i] = 3.0 * (knot_angles[i + 1] - knot_angles[i]);
 }
 
 // Row i (1 <= i <= N-2) of the clamped spline system, divided by dt_{i-1} dt_i

@@ -11,7 +11,11 @@ namespace twolink::detail {
 
 class RestSplineSolver {
  public:
-  explicit RestSplineSolver(const std::vector<Vec2>& knot_angles);
+  RestSplineSolver() = default;
+  explicit RestSplineSolver(const std::vector<Vec2>& knot_angles) { reset(knot_angles); }
+
+  /// New knot angles; the buffers keep their capacity.
+  void reset(const std::vector<Vec2>& knot_angles);
 
   /// phi'_i at every knot (resized to N; phi'_0 = phi'_{N-1} = 0). knot_times
   /// must hold N strictly increasing values: callers have validated them.

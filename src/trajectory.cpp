@@ -8,10 +8,9 @@
 namespace twolink {
 
 JointTrajectory::JointTrajectory(std::vector<double> knot_times,
-                                 const std::vector<Vec2>& knot_angles)
-    : knot_times_(std::move(knot_times)) {
-  if (knot_times_.size() != knot_angles.size())
-    throw InputError("trajectory: " + std::to_string(knot_times_.size()) + " knot times for " +
+                                 const std::vector<Vec2>& knot_angles) {
+  if (knot_times.size() != knot_angles.size())
+    throw InputError("trajectory: " + std::to_string(knot_times.size()) + " knot times for " +
                      std::to_string(knot_angles.size()) + " knot angles");
   std::array<std::vector<double>, 2> angle;
   for (int j = 0; j < 2; ++j) {
@@ -19,23 +18,26 @@ JointTrajectory::JointTrajectory(std::vector<double> knot_times,
     for (std::size_t i = 0; i < knot_angles.size(); ++i) angle[j][i] = knot_angles[i][j];
   }
   // The solve below divides by the knot intervals: check the data first.
-  detail::check_spline_data(knot_times_, angle[0]);
-  detail::check_spline_data(knot_times_, angle[1]);
+  detail::check_spline_data(knot_times, angle[0]);
+  detail::check_spline_data(knot_times, angle[1]);
   // Clamped ends, both joints in one solve: the arm starts and ends at rest.
-  std::vector<Vec2> velocities;
-  detail::RestSplineSolver(knot_angles).knot_velocities(knot_times_, velocities);
+  thread_local detail::RestSplineSolver solver;  // reused: plans build several trajectories
+  thread_local std::vector<Vec2> velocities;
+  solver.reset(knot_angles);
+  solver.knot_velocities(knot_times, velocities);
   for (int j = 0; j < 2; ++j) {
     std::vector<double> slopes(velocities.size());
     for (std::size_t i = 0; i < slopes.size(); ++i) slopes[i] = velocities[i][j];
+    // The last spline takes the knot times; the first gets a copy.
+    std::vector<double> x = j == 0 ? knot_times : std::move(knot_times);
     splines_[static_cast<std::size_t>(j)] =
-        CubicSpline::hermite(knot_times_, std::move(angle[j]), std::move(slopes));
+        CubicSpline::hermite(std::move(x), std::move(angle[j]), std::move(slopes));
   }
 }
 
 JointTrajectory JointTrajectory::time_scaled(double lambda) const {
   JointTrajectory out;
   for (std::size_t j = 0; j < 2; ++j) out.splines_[j] = splines_[j].scaled_in_x(lambda);
-  out.knot_times_ = out.splines_[0].x();
   return out;
 }
 

@@ -22,8 +22,8 @@ class JointTrajectory {
   Vec2 velocity(double t) const;      // [rad/s]
   Vec2 acceleration(double t) const;  // [rad/s^2]
 
-  double duration() const { return knot_times_.back() - knot_times_.front(); }  // [s]
-  const std::vector<double>& knot_times() const { return knot_times_; }
+  double duration() const { return knot_times().back() - knot_times().front(); }  // [s]
+  const std::vector<double>& knot_times() const { return splines_[0].x(); }
   const CubicSpline& joint(int j) const { return splines_[static_cast<std::size_t>(j)]; }
 
   /// max over the continuous trajectory of |phi_j'| and |phi_j''|, per joint.
@@ -31,8 +31,7 @@ class JointTrajectory {
   Vec2 max_abs_acceleration() const;
 
  private:
-  std::vector<double> knot_times_;
-  std::array<CubicSpline, 2> splines_;
+  std::array<CubicSpline, 2> splines_;  // both over the same knot times
 };
 
 /// Evenly spaced knot times t_i = (i-1) tf/(N-1) (method.md section 2).
