@@ -1,5 +1,7 @@
 #include "rest_spline.hpp"
 
+#include <Eigen/Core>
+
 namespace twolink::detail {
 
 void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
@@ -13,14 +15,17 @@ void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
 
 // Row i (1 <= i <= N-2) of the clamped spline system, divided by dt_{i-1} dt_i
 // (g_i = 1 / dt_i, D_i = phi_{i+1} - phi_i):
-//   g_{i-1} s_{i-1} + 2 (g_{i-1} + g_i) s_i + g_i s_{i+1} = 3 (g_{i-1}^2 D_{i-1} + g_i^2 D_i),
-// with s_0 = s_{N-1} = 0. It is symmetric and diagonally dominant. Thomas' pivots
-// are ratios of continuants, d_i = theta_i / theta_{i-1} with
-//   theta_i = b_i theta_{i-1} - g_{i-1}^2 theta_{i-2},
-// so the chain from row to row only multiplies and adds; the one division per row,
-// 1 / theta_i, is off the chain and overlaps with the next rows. This halves the
-// time of the usual elimination, which waits for a division at every row.
-// z_i = theta_{i-1} y_i carries the eliminated right-hand side y_i the same way.
+//   g_{i-1} s_{i-1} + b_i s_i + g_i s_{i+1} = r_i,
+//   b_i = 2 (g_{i-1} + g_i),  r_i = 3 (g_{i-1}^2 D_{i-1} + g_i^2 D_i),
+// with s_0 = s_{N-1} = 0. It is symmetric and diagonally dominant.
+//
+// Eliminated from the top, Thomas' pivots are ratios of continuants,
+// d_i = theta_i / theta_{i-1} with theta_i = b_i theta_{i-1} - g_{i-1}^2 theta_{i-2},
+// so the chain from row to row only multiplies and adds: the division per row,
+// 1 / theta_i, is off the chain. z_i = theta_{i-1} y_i carries the eliminated
+// right-hand side y_i the same way. The rows are eliminated from both ends at
+// once (a twisted factorization) so that the two chains overlap and each pair of
+// divisions is one packed instruction; they meet at row k.
 void RestSplineSolver::knot_velocities(const std::vector<double>& t,
                                        std::vector<Vec2>& velocities) {
   const std::size_t n = t.size();
@@ -29,34 +34,84 @@ void RestSplineSolver::knot_velocities(const std::vector<double>& t,
   const std::size_t last = n - 1;
   double* g = inverse_dt_.data();
   for (std::size_t i = 0; i < last; ++i) g[i] = 1.0 / (t[i + 1] - t[i]);
+  const auto rhs = [&](std::size_t i) {
+    return g[i - 1] * g[i - 1] * steps_[i - 1] + g[i] * g[i] * steps_[i];
+  };
+  // Rows 1 .. k-1 from the top, rows k+1 .. N-2 from the bottom (one more there
+  // when the count is odd).
+  const std::size_t rows = last - 1;
+  const std::size_t top = (rows - 1) / 2, bottom = rows - 1 - top;
+  const std::size_t k = top + 1;
 
-  // Row 1: theta_0 = 1, theta_1 = b_1, z_1 = r_1.
-  double theta_before = 1.0, theta = 2.0 * (g[0] + g[1]);
-  Vec2 z = g[0] * g[0] * steps_[0] + g[1] * g[1] * steps_[1];
-  double w = 1.0 / theta;
-  back_rhs_[1] = z * w;
-  back_factor_[1] = g[1] * w;
-  for (std::size_t i = 2; i < last; ++i) {
-    const double gp = g[i - 1], gi = g[i];
-    const double next = 2.0 * (gp + gi) * theta - gp * gp * theta_before;
-    z = theta * (gp * gp * steps_[i - 1] + gi * gi * steps_[i]) - gp * z;
-    w = 1.0 / next;
-    back_rhs_[i] = z * w;                   // y_i / d_i
-    back_factor_[i] = gi * theta * w;       // g_i / d_i
+  // Top: theta_{i-1}, theta_{i-2}, z_{i-1}; bottom, mirrored: phi_{i+1}, phi_{i+2}, u_{i+1}.
+  double theta = 1.0, theta_before = 0.0, phi = 1.0, phi_before = 0.0;
+  Vec2 z = Vec2::Zero(), u = Vec2::Zero();
+  // theta and phi change by a factor of about b_i per row: keep them in range.
+  // Only ratios are stored, and they do not depend on the scale.
+  const auto in_range = [](double x) { return x < 1e100 && x > 1e-100; };
+  const auto bottom_row = [&](std::size_t i, double inverse) {
+    back_rhs_[i] = u * inverse;                        // y_i / e_i
+    back_factor_[i] = g[i - 1] * phi_before * inverse;  // g_{i-1} / e_i
+    if (!in_range(phi)) [[unlikely]] {
+      phi_before *= inverse;
+      phi = 1.0;
+      u *= inverse;
+    }
+  };
+  const auto bottom_step = [&](std::size_t i) {
+    const double next = 2.0 * (g[i - 1] + g[i]) * phi - g[i] * g[i] * phi_before;
+    u = phi * rhs(i) - g[i] * u;
+    phi_before = phi;
+    phi = next;
+  };
+  for (std::size_t j = 1; j <= top; ++j) {
+    const std::size_t i = j, ib = last - j;
+    const double gp = g[i - 1];
+    const double next = 2.0 * (gp + g[i]) * theta - gp * gp * theta_before;
+    z = theta * rhs(i) - gp * z;
     theta_before = theta;
     theta = next;
-    // theta changes by a factor of about b_i per row: keep it in range. Only the
-    // ratios above are used, and they do not depend on the scale.
-    if (!(theta < 1e100 && theta > 1e-100)) [[unlikely]] {
-      theta_before *= w;
+    bottom_step(ib);
+    const Eigen::Array2d inverse = 1.0 / Eigen::Array2d(theta, phi);
+    back_rhs_[i] = z * inverse[0];                     // y_i / d_i
+    back_factor_[i] = g[i] * theta_before * inverse[0];  // g_i / d_i
+    if (!in_range(theta)) [[unlikely]] {
+      theta_before *= inverse[0];
       theta = 1.0;
-      z *= w;
+      z *= inverse[0];
     }
+    bottom_row(ib, inverse[1]);
   }
-  Vec2 s = Vec2::Zero();  // s_{N-1} = 0
-  for (std::size_t i = last - 1; i >= 1; --i) {
-    s = back_rhs_[i] - back_factor_[i] * s;
-    velocities[i] = s;
+  if (bottom > top) {
+    bottom_step(k + 1);
+    bottom_row(k + 1, 1.0 / phi);
+  }
+  // Row k, its neighbours substituted: s_{k-1} = a_{k-1} - c_{k-1} s_k, and the
+  // same from below.
+  double diagonal = 2.0 * (g[k - 1] + g[k]);
+  Vec2 right = rhs(k);
+  if (top > 0) {
+    diagonal -= g[k - 1] * back_factor_[k - 1];
+    right -= g[k - 1] * back_rhs_[k - 1];
+  }
+  if (bottom > 0) {
+    diagonal -= g[k] * back_factor_[k + 1];
+    right -= g[k] * back_rhs_[k + 1];
+  }
+  velocities[k] = right / diagonal;
+  // Back substitution outwards from row k, both directions at once.
+  Vec2 up = velocities[k], down = velocities[k];
+  const std::size_t odd = bottom - top;  // 0 or 1
+  if (odd == 1) {
+    down = back_rhs_[k + 1] - back_factor_[k + 1] * down;
+    velocities[k + 1] = down;
+  }
+  for (std::size_t j = 1; j <= top; ++j) {
+    const std::size_t i = k - j, ib = k + odd + j;
+    up = back_rhs_[i] - back_factor_[i] * up;
+    down = back_rhs_[ib] - back_factor_[ib] * down;
+    velocities[i] = up;
+    velocities[ib] = down;
   }
 }
 

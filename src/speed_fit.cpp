@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace twolink {
@@ -31,13 +32,17 @@ void validate(const SpeedFitOptions& options) {
 namespace {
 
 // Tip speeds at the knots for changing knot times: the hot loop of the fit.
-// The knot angles never change, so their Jacobians are computed once.
+// |J phi'| does not depend on the frame the tip velocity is written in. In the
+// frame of link 1 it is (-l2 sin phi2 (phi1' + phi2'), l1 phi1' + l2 cos phi2
+// (phi1' + phi2')): the knot angles never change, so these coefficients are
+// computed once, with one sine and cosine a knot.
 class KnotSpeedEvaluator {
  public:
   KnotSpeedEvaluator(const ArmParams& arm, const std::vector<Vec2>& knot_angles)
       : solver_(knot_angles) {
-    jacobians_.reserve(knot_angles.size());
-    for (const Vec2& phi : knot_angles) jacobians_.push_back(jacobian(arm, phi));
+    link1_frame_.reserve(knot_angles.size());
+    for (const Vec2& phi : knot_angles)
+      link1_frame_.push_back({-arm.l2 * std::sin(phi[1]), arm.l2 * std::cos(phi[1]), arm.l1});
   }
 
   /// vb_i into `speed` (resized to N).
@@ -45,7 +50,12 @@ class KnotSpeedEvaluator {
     solver_.knot_velocities(t, velocities_);
     const std::size_t n = t.size();
     speed.resize(n);
-    for (std::size_t i = 0; i < n; ++i) speed[i] = (jacobians_[i] * velocities_[i]).squaredNorm();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& [across, along, l1] = link1_frame_[i];
+      const double elbow_rate = velocities_[i][0] + velocities_[i][1];  // phi1' + phi2'
+      const double vx = across * elbow_rate, vy = l1 * velocities_[i][0] + along * elbow_rate;
+      speed[i] = vx * vx + vy * vy;
+    }
     // Square roots two at a time (Eigen's packet sqrt), then the rest threshold.
     auto v = Eigen::Map<Eigen::ArrayXd>(speed.data(), static_cast<Eigen::Index>(n));
     v = v.sqrt();
@@ -54,7 +64,7 @@ class KnotSpeedEvaluator {
 
  private:
   detail::RestSplineSolver solver_;
-  std::vector<Mat2> jacobians_;
+  std::vector<std::array<double, 3>> link1_frame_;  // -l2 sin phi2, l2 cos phi2, l1
   std::vector<Vec2> velocities_;
 };
 

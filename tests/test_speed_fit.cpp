@@ -182,9 +182,11 @@ TEST(SpeedFit, KnotSpeedsEqualTheGeneralSplineOnShortIntervals) {
 TEST(SpeedFit, KnotSpeedsEqualTheGeneralSplineOnLongIntervals) {
   expect_knot_speeds_of_general_spline(2001, 50.0);
 }
-TEST(SpeedFit, KnotSpeedsOfThreeAndTwoKnots) {
-  expect_knot_speeds_of_general_spline(3, 0.5);
-  expect_knot_speeds_of_general_spline(2, 0.5);
+TEST(SpeedFit, KnotSpeedsOfFewKnots) {  // the two ends of the solve meet at every parity
+  for (int knots = 2; knots <= 9; ++knots) {
+    SCOPED_TRACE(testing::Message() << knots << " knots");
+    expect_knot_speeds_of_general_spline(knots, 0.5);
+  }
 }
 
 }  // namespace
