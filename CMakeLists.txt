@@ -13,6 +13,7 @@ option(TWOLINK_BUILD_APP "Build the twolink command-line tool" ON)
 option(TWOLINK_BUILD_TESTS "Build the tests" ON)
 option(TWOLINK_BUILD_BENCHMARKS "Build the benchmarks (twolink_bench)" ON)
 option(TWOLINK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(TWOLINK_MULTIVERSION "Also compile the speed fit for x86-64-v3 (AVX2, FMA), chosen at load time" ON)
 
 include(GNUInstallDirs)
 
@@ -56,6 +57,9 @@ target_link_libraries(twolink PUBLIC Eigen3::Eigen)
 target_compile_features(twolink PUBLIC cxx_std_20)
 set_target_properties(twolink PROPERTIES POSITION_INDEPENDENT_CODE ON)
 twolink_warnings(twolink)
+if(TWOLINK_MULTIVERSION)
+  target_compile_definitions(twolink PRIVATE TWOLINK_MULTIVERSION)
+endif()
 
 # --- I/O layer and command-line tool ------------------------------------------
 if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS)

@@ -3,6 +3,7 @@
 #include <twolink/spline.hpp>
 
 #include "check.hpp"
+#include "multiversion.hpp"
 #include "rest_spline.hpp"
 
 #include <Eigen/Dense>
@@ -46,7 +47,7 @@ class KnotSpeedEvaluator {
   }
 
   /// vb_i into `speed` (resized to N).
-  void speeds(const std::vector<double>& t, std::vector<double>& speed) {
+  TWOLINK_HOT_PATH void speeds(const std::vector<double>& t, std::vector<double>& speed) {
     solver_.knot_velocities(t, velocities_);
     const std::size_t n = t.size();
     speed.resize(n);
@@ -83,8 +84,9 @@ namespace {
 // Written so that the compiler vectorizes it: both speeds are 0 or at least
 // kZeroSpeed, so max(vb, vbs, kZeroSpeed) is max(vb, vbs) except where both are
 // at rest, and there the numerator, hence E_i, is 0.
-double relative_errors(const std::vector<double>& speed, std::vector<double>& profile_speed,
-                       std::vector<double>& error) {
+TWOLINK_HOT_PATH double relative_errors(const std::vector<double>& speed,
+                                        std::vector<double>& profile_speed,
+                                        std::vector<double>& error) {
   const std::size_t n = speed.size();
   error.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -138,7 +140,7 @@ int select_best_iteration(const std::vector<SpeedFitIteration>& history, double 
   return on_plateau >= 2 ? best : least_at;
 }
 
-SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
+TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
                                  const std::vector<double>& initial_knot_times,
                                  const SpeedProfile& profile, const SpeedFitOptions& options) {
   validate(options);
