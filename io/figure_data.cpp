@@ -42,12 +42,14 @@ std::string initial_trajectory_csv(const ArmParams& arm, const JointTrajectory& 
 std::string iteration_knots_csv(const Plan& plan) {
   std::string csv = std::string(kIterationKnotsHeader) + "\n";
   if (!plan.speed_fit || !plan.input.profile) return csv;
-  for (const auto& it : plan.speed_fit->history) {
+  const SpeedFitResult& fit = *plan.speed_fit;
+  for (const auto& it : fit.history) {
     // The fit kept each iteration's knot speeds: only the profile side is new.
-    const KnotSpeedError e = knot_speed_error(it.knot_speeds, it.knot_times, *plan.input.profile);
-    const double t0 = it.knot_times.front();
-    for (std::size_t i = 0; i < it.knot_times.size(); ++i)
-      csv += fmt::format("{},{},{},{},{},{}\n", it.iteration, i + 1, it.knot_times[i] - t0,
+    const auto times = fit.knot_times(it.iteration);
+    const KnotSpeedError e =
+        knot_speed_error(fit.knot_speeds(it.iteration), times, *plan.input.profile);
+    for (std::size_t i = 0; i < times.size(); ++i)
+      csv += fmt::format("{},{},{},{},{},{}\n", it.iteration, i + 1, times[i] - times.front(),
                          e.speed[i], e.profile_speed[i], e.error[i]);
   }
   return csv;

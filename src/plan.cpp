@@ -49,9 +49,11 @@ Plan plan_trajectory(const PlanInput& input) {
   if (input.profile) {
     plan.speed_fit = fit_speed_profile(input.arm, plan.knot_angles, plan.scaled.knot_times(),
                                        *input.profile, input.speed_fit);
-    const auto& best = plan.speed_fit->best();
-    plan.final = JointTrajectory(best.knot_times, plan.knot_angles);
-    plan.final_speed_error = knot_speed_error(best.knot_speeds, best.knot_times, *input.profile);
+    const int best = plan.speed_fit->best_iteration;
+    const auto times = plan.speed_fit->knot_times(best);
+    plan.final = JointTrajectory({times.begin(), times.end()}, plan.knot_angles);
+    plan.final_speed_error =
+        knot_speed_error(plan.speed_fit->knot_speeds(best), times, *input.profile);
   } else {
     plan.final = plan.scaled;
   }

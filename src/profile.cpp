@@ -58,13 +58,13 @@ double profile_speed(const SpeedProfile& profile, const std::vector<double>& kno
 }
 
 std::vector<double> profile_speeds_at_knots(const SpeedProfile& profile,
-                                            const std::vector<double>& knot_times) {
+                                            std::span<const double> knot_times) {
   std::vector<double> v;
   profile_speeds_at_knots(profile, knot_times, v);
   return v;
 }
 
-void profile_speeds_at_knots(const SpeedProfile& profile, const std::vector<double>& knot_times,
+void profile_speeds_at_knots(const SpeedProfile& profile, std::span<const double> knot_times,
                              std::vector<double>& v) {
   v.resize(knot_times.size());
   const auto& bp = profile.breakpoints;

@@ -28,7 +28,7 @@ void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
 // right-hand side y_i the same way. The rows are eliminated from both ends at
 // once (a twisted factorization) so that the two chains overlap and each pair of
 // divisions is one packed instruction; they meet at row k.
-TWOLINK_HOT_PATH void RestSplineSolver::knot_velocities(const std::vector<double>& t,
+TWOLINK_HOT_PATH void RestSplineSolver::knot_velocities(std::span<const double> t,
                                        std::vector<Vec2>& velocities) {
   const std::size_t n = t.size();
   velocities.assign(n, Vec2::Zero());

@@ -5,6 +5,7 @@
 
 #include <twolink/types.hpp>
 
+#include <span>
 #include <vector>
 
 namespace twolink::detail {
@@ -19,7 +20,7 @@ class RestSplineSolver {
 
   /// phi'_i at every knot (resized to N; phi'_0 = phi'_{N-1} = 0). knot_times
   /// must hold N strictly increasing values: callers have validated them.
-  void knot_velocities(const std::vector<double>& knot_times, std::vector<Vec2>& velocities);
+  void knot_velocities(std::span<const double> knot_times, std::vector<Vec2>& velocities);
 
  private:
   std::vector<Vec2> steps_;          // 3 (phi_{i+1} - phi_i)

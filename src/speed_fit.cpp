@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
+#include <string>
 
 namespace twolink {
 
@@ -40,22 +42,21 @@ namespace {
 class KnotSpeedEvaluator {
  public:
   KnotSpeedEvaluator(const ArmParams& arm, const std::vector<Vec2>& knot_angles)
-      : solver_(knot_angles) {
+      : solver_(knot_angles), l1_(arm.l1) {
     link1_frame_.reserve(knot_angles.size());
     for (const Vec2& phi : knot_angles)
-      link1_frame_.push_back({-arm.l2 * std::sin(phi[1]), arm.l2 * std::cos(phi[1]), arm.l1});
+      link1_frame_.emplace_back(-arm.l2 * std::sin(phi[1]), arm.l2 * std::cos(phi[1]));
   }
 
-  /// vb_i into `speed` (resized to N).
-  TWOLINK_HOT_PATH void speeds(const std::vector<double>& t, std::vector<double>& speed) {
+  /// vb_i at knot times `t` into `speed` (both of N values).
+  TWOLINK_HOT_PATH void speeds(std::span<const double> t, std::span<double> speed) {
     solver_.knot_velocities(t, velocities_);
     const std::size_t n = t.size();
-    speed.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const auto& [across, along, l1] = link1_frame_[i];
       const double elbow_rate = velocities_[i][0] + velocities_[i][1];  // phi1' + phi2'
-      const double vx = across * elbow_rate, vy = l1 * velocities_[i][0] + along * elbow_rate;
-      speed[i] = vx * vx + vy * vy;
+      const double across = link1_frame_[i][0] * elbow_rate;
+      const double along = l1_ * velocities_[i][0] + link1_frame_[i][1] * elbow_rate;
+      speed[i] = across * across + along * along;
     }
     // Square roots two at a time (Eigen's packet sqrt), then the rest threshold.
     auto v = Eigen::Map<Eigen::ArrayXd>(speed.data(), static_cast<Eigen::Index>(n));
@@ -65,7 +66,8 @@ class KnotSpeedEvaluator {
 
  private:
   detail::RestSplineSolver solver_;
-  std::vector<std::array<double, 3>> link1_frame_;  // -l2 sin phi2, l2 cos phi2, l1
+  double l1_;
+  std::vector<Vec2> link1_frame_;  // (-l2 sin phi2, l2 cos phi2) at each knot
   std::vector<Vec2> velocities_;
 };
 
@@ -73,7 +75,7 @@ class KnotSpeedEvaluator {
 
 std::vector<double> knot_tip_speeds(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
                                     const std::vector<double>& knot_times) {
-  std::vector<double> speed;
+  std::vector<double> speed(knot_times.size());
   KnotSpeedEvaluator(arm, knot_angles).speeds(knot_times, speed);
   return speed;
 }
@@ -84,7 +86,7 @@ namespace {
 // Written so that the compiler vectorizes it: both speeds are 0 or at least
 // kZeroSpeed, so max(vb, vbs, kZeroSpeed) is max(vb, vbs) except where both are
 // at rest, and there the numerator, hence E_i, is 0.
-TWOLINK_HOT_PATH double relative_errors(const std::vector<double>& speed,
+TWOLINK_HOT_PATH double relative_errors(std::span<const double> speed,
                                         std::vector<double>& profile_speed,
                                         std::vector<double>& error) {
   const std::size_t n = speed.size();
@@ -107,11 +109,10 @@ KnotSpeedError knot_speed_error(const ArmParams& arm, const std::vector<Vec2>& k
   return knot_speed_error(knot_tip_speeds(arm, knot_angles, knot_times), knot_times, profile);
 }
 
-KnotSpeedError knot_speed_error(std::vector<double> knot_speeds,
-                                const std::vector<double>& knot_times,
-                                const SpeedProfile& profile) {
+KnotSpeedError knot_speed_error(std::span<const double> knot_speeds,
+                                std::span<const double> knot_times, const SpeedProfile& profile) {
   KnotSpeedError out;
-  out.speed = std::move(knot_speeds);
+  out.speed.assign(knot_speeds.begin(), knot_speeds.end());
   out.profile_speed = profile_speeds_at_knots(profile, knot_times);
   out.error_norm = relative_errors(out.speed, out.profile_speed, out.error);
   return out;
@@ -140,38 +141,51 @@ int select_best_iteration(const std::vector<SpeedFitIteration>& history, double 
   return on_plateau >= 2 ? best : least_at;
 }
 
-TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
-                                 const std::vector<double>& initial_knot_times,
-                                 const SpeedProfile& profile, const SpeedFitOptions& options) {
+TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
+                                                   const std::vector<Vec2>& knot_angles,
+                                                   const std::vector<double>& initial_knot_times,
+                                                   const SpeedProfile& profile,
+                                                   const SpeedFitOptions& options) {
   validate(options);
   validate(profile, knot_angles.size());
   const std::size_t n = knot_angles.size();
+  if (initial_knot_times.size() != n)
+    throw InputError("speed fit: " + std::to_string(initial_knot_times.size()) +
+                     " knot times for " + std::to_string(n) + " knot angles");
+  const auto iterations = static_cast<std::size_t>(options.iterations) + 1;
   SpeedFitResult result;
-  result.history.reserve(static_cast<std::size_t>(options.iterations) + 1);
-  std::vector<double> times = initial_knot_times;
-  // Buffers reused by every iteration: the loop allocates only the history.
-  std::vector<double> lambda_bar(n - 1), speed, target, error;
+  result.history.reserve(iterations);
+  result.knot_count = n;
+  result.knot_data.resize(2 * n * iterations);
+  std::copy(initial_knot_times.begin(), initial_knot_times.end(), result.knot_data.begin());
+  // Buffers reused by every iteration; each iteration's knot times and speeds are
+  // written in place into the history.
+  std::vector<double> lambda_bar(n - 1), target, error;
   KnotSpeedEvaluator evaluator(arm, knot_angles);
   for (int k = 0;; ++k) {
+    const std::span<double> times(result.knot_data.data() + 2 * n * static_cast<std::size_t>(k), n);
+    const std::span<double> speed(times.data() + n, n);
     evaluator.speeds(times, speed);
     profile_speeds_at_knots(profile, times, target);
     const double error_norm = relative_errors(speed, target, error);
     // lambda_bar_i = (vb_i + vb_{i+1}) / (vbs_i + vbs_{i+1}): eqs. 16-17 combined.
     // The same bound on the denominator; lambda_bar_i = 1 where vbs_i + vbs_{i+1} = 0.
     for (std::size_t i = 0; i + 1 < n; ++i)
-      lambda_bar[i] = (speed[i] + speed[i + 1]) / std::max(target[i] + target[i + 1], kZeroSpeed);
+      lambda_bar[i] =
+          (speed[i] + speed[i + 1]) / std::max(target[i] + target[i + 1], kZeroSpeed);
     for (std::size_t i = 0; i + 1 < n; ++i)
       lambda_bar[i] = target[i] + target[i + 1] == 0.0 ? 1.0 : lambda_bar[i];
     double lambda_sum = 0.0;
     for (double l : lambda_bar) lambda_sum += l * l;
     result.history.push_back({k, times.back() - times.front(), error_norm,
-                              std::sqrt(lambda_sum / static_cast<double>(n - 1)), times, speed});
+                              std::sqrt(lambda_sum / static_cast<double>(n - 1))});
     if (k == options.iterations) break;
-    // Stretch each interval by its clamped factor, then rebuild the knot times.
+    // Stretch each interval by its clamped factor: the next iteration's knot times.
     const auto& [lo, hi] = k == 0 ? options.first_clamp : options.clamp;
-    const std::vector<double>& previous = result.history.back().knot_times;
+    double* next = times.data() + 2 * n;
+    next[0] = times[0];
     for (std::size_t i = 0; i + 1 < n; ++i)
-      times[i + 1] = times[i] + std::clamp(lambda_bar[i], lo, hi) * (previous[i + 1] - previous[i]);
+      next[i + 1] = next[i] + std::clamp(lambda_bar[i], lo, hi) * (times[i + 1] - times[i]);
   }
   result.best_iteration = select_best_iteration(result.history, options.plateau);
   return result;

@@ -371,11 +371,13 @@ TEST(FigureData, FilesDescribeThePlan) {
   EXPECT_EQ(initial.front()[9], 0.0);                                  // at rest
 
   const auto iters = read_csv_rows(dir / "iteration_knots.csv");
-  const auto& history = plan.speed_fit->history;
-  ASSERT_EQ(iters.size(), history.size() * config.plan.knots.size());
+  const auto& fit = *plan.speed_fit;
+  ASSERT_EQ(iters.size(), fit.history.size() * config.plan.knots.size());
   for (const auto& r : iters) {
-    const auto& it = history[static_cast<std::size_t>(r[0])];
-    EXPECT_EQ(r[2], it.knot_times[static_cast<std::size_t>(r[1]) - 1] - it.knot_times.front());
+    const auto times = fit.knot_times(static_cast<int>(r[0]));
+    const auto knot = static_cast<std::size_t>(r[1]) - 1;
+    EXPECT_EQ(r[2], times[knot] - times.front());
+    EXPECT_EQ(r[3], fit.knot_speeds(static_cast<int>(r[0]))[knot]);
   }
 
   const json j = json::parse(read_file(dir / "plan.json"));

@@ -50,7 +50,7 @@ TEST(SpeedProfile, ValidationNamesTheBreakpoint) {
 }
 
 TEST(SpeedFit, SelectionRulePrefersLambdaNormNearOneOnThePlateau) {
-  const auto it = [](int k, double e, double l) { return SpeedFitIteration{k, 1.0, e, l, {}, {}}; };
+  const auto it = [](int k, double e, double l) { return SpeedFitIteration{k, 1.0, e, l}; };
   // E* = 0.010 at iteration 3; the plateau (<= 0.011) holds 2, 3 and 4; 4 has
   // the lambda norm closest to 1.
   std::vector<SpeedFitIteration> h{it(0, 0.5, 0.4), it(1, 0.1, 0.9), it(2, 0.0105, 1.01),
@@ -110,8 +110,16 @@ TEST(SpeedFit, FirstUpdateIsClampedThenTheWiderClampApplies) {
   ASSERT_EQ(fit.history.size(), 3u);
   EXPECT_NEAR(fit.history[1].tf, 1.5 * 0.3, 1e-12);
   EXPECT_NEAR(fit.history[2].tf, 4.0 * 1.5 * 0.3, 1e-12);
-  // The knot times of each iteration are recorded, starting from the input.
-  EXPECT_EQ(fit.history[0].knot_times, t);
+  // The knot times and speeds of each iteration are recorded, starting from the input.
+  const auto t0 = fit.knot_times(0);
+  EXPECT_EQ(std::vector<double>(t0.begin(), t0.end()), t);
+  for (int k = 0; k < 3; ++k) {
+    const auto times = fit.knot_times(k);
+    EXPECT_NEAR(times.back() - times.front(), fit.history[static_cast<std::size_t>(k)].tf, 1e-15);
+    const auto speeds = fit.knot_speeds(k);
+    const auto expected = knot_tip_speeds(arm, phi, {times.begin(), times.end()});
+    EXPECT_EQ(std::vector<double>(speeds.begin(), speeds.end()), expected) << "iteration " << k;
+  }
 }
 
 TEST(SpeedFit, ConvergesOnAFinePath) {

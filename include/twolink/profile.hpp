@@ -5,6 +5,7 @@
 
 #include <twolink/types.hpp>
 
+#include <span>
 #include <vector>
 
 namespace twolink {
@@ -28,9 +29,9 @@ double profile_speed(const SpeedProfile& profile, const std::vector<double>& kno
 
 /// The profile speed at every knot (vbs_i) given the current knot times.
 std::vector<double> profile_speeds_at_knots(const SpeedProfile& profile,
-                                            const std::vector<double>& knot_times);
+                                            std::span<const double> knot_times);
 /// The same into `speeds` (resized to N), for loops that reuse the buffer.
-void profile_speeds_at_knots(const SpeedProfile& profile, const std::vector<double>& knot_times,
+void profile_speeds_at_knots(const SpeedProfile& profile, std::span<const double> knot_times,
                              std::vector<double>& speeds);
 
 }  // namespace twolink

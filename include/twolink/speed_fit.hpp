@@ -7,6 +7,7 @@
 #include <twolink/profile.hpp>
 
 #include <array>
+#include <span>
 #include <vector>
 
 namespace twolink {
@@ -42,24 +43,35 @@ std::vector<double> knot_tip_speeds(const ArmParams& arm, const std::vector<Vec2
 KnotSpeedError knot_speed_error(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
                                 const std::vector<double>& knot_times,
                                 const SpeedProfile& profile);
-/// The same from knot speeds already known (e.g. a SpeedFitIteration's).
-KnotSpeedError knot_speed_error(std::vector<double> knot_speeds,
-                                const std::vector<double>& knot_times,
-                                const SpeedProfile& profile);
+/// The same from knot speeds already known (e.g. a fit iteration's).
+KnotSpeedError knot_speed_error(std::span<const double> knot_speeds,
+                                std::span<const double> knot_times, const SpeedProfile& profile);
 
 struct SpeedFitIteration {
   int iteration = 0;
   double tf = 0.0;           // [s]
   double error_norm = 0.0;
   double lambda_norm = 0.0;  // sqrt(sum lambda_bar_i^2 / (N-1)), unclamped
-  std::vector<double> knot_times;   // [s]
-  std::vector<double> knot_speeds;  // vb_i [m/s] at those times
 };
 
+/// The fit's whole history. The knot times and speeds of every iteration share
+/// one block, allocated once: a plan with many knots makes one large allocation
+/// instead of two per iteration.
 struct SpeedFitResult {
   std::vector<SpeedFitIteration> history;  // iterations 0..options.iterations
   int best_iteration = 0;                  // index into history (= its iteration number)
+  std::size_t knot_count = 0;              // N
+  /// Iteration k: N knot times [s] from 2 k N, then its N knot speeds vb_i [m/s].
+  std::vector<double> knot_data;
+
   const SpeedFitIteration& best() const { return history[static_cast<std::size_t>(best_iteration)]; }
+  std::span<const double> knot_times(int iteration) const { return column(2 * iteration); }
+  std::span<const double> knot_speeds(int iteration) const { return column(2 * iteration + 1); }
+
+ private:
+  std::span<const double> column(int c) const {
+    return {knot_data.data() + static_cast<std::size_t>(c) * knot_count, knot_count};
+  }
 };
 
 /// Runs the fit from `initial_knot_times` (iteration 0, normally the linearly
