@@ -44,6 +44,23 @@ void require_non_negative(const Item& item, double value) {
   if (value < 0.0) throw InputError(name_of(item) + " must be non-negative, got " + num(value));
 }
 
+/// Knot times (or any abscissae): finite and strictly increasing. Messages read
+/// "<what> must strictly increase, but <symbol>[2] = 1 <= <symbol>[1] = 1".
+inline void check_increasing(const char* what, const char* symbol, const std::vector<double>& x) {
+  // One branch-free pass for the usual case (this check runs in every refit);
+  // only bad data walks the points again to name the first bad one.
+  bool ok = true;
+  for (std::size_t i = 0; i < x.size(); ++i) ok &= std::isfinite(x[i]) & (i == 0 || x[i] > x[i - 1]);
+  if (ok) return;
+  const auto item = [&](std::size_t j) { return std::string(symbol) + "[" + std::to_string(j) + "]"; };
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    require_finite([&] { return std::string(what) + " " + item(i); }, x[i]);
+    if (i > 0 && !(x[i] > x[i - 1]))
+      throw InputError(std::string(what) + " must strictly increase, but " + item(i) + " = " +
+                       num(x[i]) + " <= " + item(i - 1) + " = " + num(x[i - 1]));
+  }
+}
+
 /// Spline data: equal sizes, at least 2 points, finite, x strictly increasing.
 inline void check_spline_data(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size())
@@ -51,8 +68,7 @@ inline void check_spline_data(const std::vector<double>& x, const std::vector<do
                      std::to_string(y.size()));
   if (x.size() < 2)
     throw InputError("spline: needs at least 2 points, got " + std::to_string(x.size()));
-  // One branch-free pass for the usual case (this check runs in every refit);
-  // only bad data walks the points again to name the first bad one.
+  // As in check_increasing: one branch-free pass unless the data is bad.
   bool ok = true;
   for (std::size_t i = 0; i < x.size(); ++i)
     ok &= std::isfinite(x[i]) & std::isfinite(y[i]) & (i == 0 || x[i] > x[i - 1]);

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <cassert>
+
 namespace twolink::detail {
 
 void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
@@ -26,11 +28,13 @@ void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
 // so the chain from row to row only multiplies and adds: the division per row,
 // 1 / theta_i, is off the chain. z_i = theta_{i-1} y_i carries the eliminated
 // right-hand side y_i the same way. The rows are eliminated from both ends at
-// once (a twisted factorization) so that the two chains overlap and each pair of
+// once (a twisted factorization; from the bottom the continuants are phi_i, the
+// pivots e_i = phi_i / phi_{i+1}) so that the two chains overlap and each pair of
 // divisions is one packed instruction; they meet at row k.
 TWOLINK_HOT_PATH void RestSplineSolver::knot_velocities(std::span<const double> t,
-                                       std::vector<Vec2>& velocities) {
+                                                        std::vector<Vec2>& velocities) {
   const std::size_t n = t.size();
+  assert(n == steps_.size());
   velocities.assign(n, Vec2::Zero());
   if (n < 3) return;  // no interior knot: at rest throughout
   const std::size_t last = n - 1;

@@ -19,13 +19,16 @@ class RestSplineSolver {
   void reset(const std::vector<Vec2>& knot_angles);
 
   /// phi'_i at every knot (resized to N; phi'_0 = phi'_{N-1} = 0). knot_times
-  /// must hold N strictly increasing values: callers have validated them.
+  /// must hold N strictly increasing values, N as in reset(): callers have
+  /// validated them.
   void knot_velocities(std::span<const double> knot_times, std::vector<Vec2>& velocities);
 
  private:
   std::vector<Vec2> steps_;          // 3 (phi_{i+1} - phi_i)
   std::vector<double> inverse_dt_;   // 1 / (t_{i+1} - t_i)
-  std::vector<double> back_factor_;  // s_i = back_rhs_i - back_factor_i s_{i+1}
+  // Back substitution, outwards from the row where the two eliminations meet:
+  // s_i = back_rhs_i - back_factor_i s_j, j the neighbour of i nearer that row.
+  std::vector<double> back_factor_;
   std::vector<Vec2> back_rhs_;
 };
 

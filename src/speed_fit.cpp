@@ -6,7 +6,7 @@
 #include "multiversion.hpp"
 #include "rest_spline.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <array>
@@ -113,6 +113,7 @@ KnotSpeedError knot_speed_error(std::span<const double> knot_speeds,
                                 std::span<const double> knot_times, const SpeedProfile& profile) {
   KnotSpeedError out;
   out.speed.assign(knot_speeds.begin(), knot_speeds.end());
+  for (double& v : out.speed) v = v < kZeroSpeed ? 0.0 : v;  // as the fit's own speeds
   out.profile_speed = profile_speeds_at_knots(profile, knot_times);
   out.error_norm = relative_errors(out.speed, out.profile_speed, out.error);
   return out;
@@ -152,6 +153,7 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
   if (initial_knot_times.size() != n)
     throw InputError("speed fit: " + std::to_string(initial_knot_times.size()) +
                      " knot times for " + std::to_string(n) + " knot angles");
+  detail::check_increasing("speed fit: knot times", "t", initial_knot_times);
   const auto iterations = static_cast<std::size_t>(options.iterations) + 1;
   SpeedFitResult result;
   result.history.reserve(iterations);

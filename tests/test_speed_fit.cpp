@@ -122,6 +122,20 @@ TEST(SpeedFit, FirstUpdateIsClampedThenTheWiderClampApplies) {
   }
 }
 
+TEST(SpeedFit, RejectsKnotTimesThatDoNotIncreaseOrDoNotMatch) {
+  const ArmParams arm;
+  const std::vector<Vec2> phi{{0.1, 1.0}, {0.2, 1.1}, {0.3, 1.0}, {0.4, 0.9}};
+  const SpeedProfile profile{{{1, 0.0}, {2, 0.01}, {3, 0.01}, {4, 0.0}}};
+  EXPECT_EQ(test::input_error_message(
+                [&] { fit_speed_profile(arm, phi, {0.0, 0.1, 0.1, 0.3}, profile); }),
+            "speed fit: knot times must strictly increase, but t[2] = 0.1 <= t[1] = 0.1");
+  EXPECT_THAT(test::input_error_message(
+                  [&] { fit_speed_profile(arm, phi, {0.0, 0.1, std::nan(""), 0.3}, profile); }),
+              HasSubstr("t[2]"));
+  EXPECT_EQ(test::input_error_message([&] { fit_speed_profile(arm, phi, {0.0, 0.1}, profile); }),
+            "speed fit: 2 knot times for 4 knot angles");
+}
+
 TEST(SpeedFit, ConvergesOnAFinePath) {
   // Many knots on a straight line: the fit brings the knot speeds close to the profile.
   const ArmParams arm;
