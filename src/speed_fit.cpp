@@ -21,11 +21,12 @@ void validate(const SpeedFitOptions& options) {
     throw InputError("speed_fit.iterations must be non-negative, got " +
                      std::to_string(options.iterations));
   detail::require_non_negative("speed_fit.plateau", options.plateau);
-  const auto check_clamp = [](const std::string& item, const std::array<double, 2>& c) {
-    detail::require_positive(item + "[0]", c[0]);
-    detail::require_positive(item + "[1]", c[1]);
+  const auto check_clamp = [](const char* item, const std::array<double, 2>& c) {
+    // Names are built only for a message: plans validate their options every time.
+    detail::require_positive([item] { return std::string(item) + "[0]"; }, c[0]);
+    detail::require_positive([item] { return std::string(item) + "[1]"; }, c[1]);
     if (!(c[0] <= 1.0 && 1.0 <= c[1]))
-      throw InputError(item + " [" + detail::num(c[0]) + ", " + detail::num(c[1]) +
+      throw InputError(std::string(item) + " [" + detail::num(c[0]) + ", " + detail::num(c[1]) +
                        "] must contain 1");
   };
   check_clamp("speed_fit.first_clamp", options.first_clamp);
@@ -157,15 +158,15 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
   const auto iterations = static_cast<std::size_t>(options.iterations) + 1;
   SpeedFitResult result;
   result.history.reserve(iterations);
-  result.knot_count = n;
-  result.knot_data.resize(2 * n * iterations);
-  std::copy(initial_knot_times.begin(), initial_knot_times.end(), result.knot_data.begin());
+  // Every entry is written below: Eigen does not spend time zeroing them.
+  result.knots.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(2 * iterations));
+  std::copy(initial_knot_times.begin(), initial_knot_times.end(), result.knots.col(0).data());
   // Buffers reused by every iteration; each iteration's knot times and speeds are
   // written in place into the history.
   std::vector<double> lambda_bar(n - 1), target, error;
   KnotSpeedEvaluator evaluator(arm, knot_angles);
   for (int k = 0;; ++k) {
-    const std::span<double> times(result.knot_data.data() + 2 * n * static_cast<std::size_t>(k), n);
+    const std::span<double> times(result.knots.col(2 * k).data(), n);
     const std::span<double> speed(times.data() + n, n);
     evaluator.speeds(times, speed);
     profile_speeds_at_knots(profile, times, target);

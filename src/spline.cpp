@@ -147,9 +147,10 @@ CubicSpline CubicSpline::hermite(std::vector<double> x, std::vector<double> y,
   if (slopes.size() != x.size())
     throw InputError("spline: x has " + std::to_string(x.size()) + " values but slopes has " +
                      std::to_string(slopes.size()));
-  for (std::size_t i = 0; i < slopes.size(); ++i)
-    if (!std::isfinite(slopes[i]))
-      detail::require_finite("spline slope[" + std::to_string(i) + "]", slopes[i]);
+  bool finite = true;
+  for (double s : slopes) finite &= std::isfinite(s);
+  for (std::size_t i = 0; !finite && i < slopes.size(); ++i)
+    detail::require_finite([i] { return "spline slope[" + std::to_string(i) + "]"; }, slopes[i]);
   CubicSpline out;
   out.x_ = std::move(x);
   out.y_ = std::move(y);
@@ -161,8 +162,12 @@ CubicSpline CubicSpline::hermite(std::vector<double> x, std::vector<double> y,
 void CubicSpline::build_coefficients() {
   const std::size_t pieces = x_.size() - 1;
   c_.resize(pieces);
+  // One division a piece, in a loop of its own so that they go several at a time.
+  thread_local std::vector<double> inverse_widths;
+  inverse_widths.resize(pieces);
+  for (std::size_t i = 0; i < pieces; ++i) inverse_widths[i] = 1.0 / (x_[i + 1] - x_[i]);
   for (std::size_t i = 0; i < pieces; ++i) {
-    const double inverse_h = 1.0 / (x_[i + 1] - x_[i]);  // one division a piece
+    const double inverse_h = inverse_widths[i];
     const double chord = (y_[i + 1] - y_[i]) * inverse_h;
     const double t = (slopes_[i] + slopes_[i + 1] - 2.0 * chord) * inverse_h;
     c_[i] = {t * inverse_h, (chord - slopes_[i]) * inverse_h - t, slopes_[i], y_[i]};

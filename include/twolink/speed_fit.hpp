@@ -55,14 +55,13 @@ struct SpeedFitIteration {
 };
 
 /// The fit's whole history. The knot times and speeds of every iteration share
-/// one block, allocated once: a plan with many knots makes one large allocation
-/// instead of two per iteration.
+/// one N x 2(iterations + 1) matrix, allocated once: a plan with many knots makes
+/// one large allocation instead of two per iteration.
 struct SpeedFitResult {
   std::vector<SpeedFitIteration> history;  // iterations 0..options.iterations
   int best_iteration = 0;                  // index into history (= its iteration number)
-  std::size_t knot_count = 0;              // N
-  /// Iteration k: N knot times [s] from 2 k N, then its N knot speeds vb_i [m/s].
-  std::vector<double> knot_data;
+  /// Column 2k: iteration k's knot times [s]; column 2k + 1: its knot speeds vb_i [m/s].
+  Eigen::MatrixXd knots;
 
   const SpeedFitIteration& best() const { return history[static_cast<std::size_t>(best_iteration)]; }
   std::span<const double> knot_times(int iteration) const { return column(2 * iteration); }
@@ -70,7 +69,7 @@ struct SpeedFitResult {
 
  private:
   std::span<const double> column(int c) const {
-    return {knot_data.data() + static_cast<std::size_t>(c) * knot_count, knot_count};
+    return {knots.col(c).data(), static_cast<std::size_t>(knots.rows())};
   }
 };
 
