@@ -528,3 +528,47 @@ RC_GTEST_PROP(SplineProperty, ExtremaBoundTheDerivativesInsideEachPiece, ()) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SplineHermite, ReproducesACubicFromItsValuesAndSlopes) {
+  const auto f = [](double x) { return 0.5 * x * x * x - x * x + 2.0 * x - 1.0; };
+  const auto df = [](double x) { return 1.5 * x * x - 2.0 * x + 2.0; };
+  const std::vector<double> x{-1.0, -0.2, 0.5, 1.7, 3.0};
+  std::vector<double> y, s;
+  for (double xi : x) {
+    y.push_back(f(xi));
+    s.push_back(df(xi));
+  }
+  const CubicSpline h = CubicSpline::hermite(x, y, s);
+  for (double t = -1.0; t <= 3.0; t += 0.05) {
+    EXPECT_NEAR(h(t), f(t), 1e-12) << "t = " << t;
+    EXPECT_NEAR(h(t, 1), df(t), 1e-12) << "t = " << t;
+    EXPECT_NEAR(h(t, 2), 3.0 * t - 2.0, 1e-11) << "t = " << t;
+  }
+}
+
+TEST(SplineHermite, WithASplinesKnotSlopesIsThatSpline) {
+  const std::vector<double> x{0.0, 0.3, 1.1, 1.4, 2.6, 3.0};
+  const std::vector<double> y{0.2, -0.4, 0.9, 1.0, -0.3, 0.5};
+  const CubicSpline natural(x, y, BoundaryCondition::natural(), BoundaryCondition::natural());
+  const CubicSpline h = CubicSpline::hermite(x, y, natural.knot_slopes());
+  for (std::size_t i = 0; i < natural.piece_count(); ++i)
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(h.coefficients()[i][k], natural.coefficients()[i][k], 1e-12)
+          << "piece " << i << ", coefficient " << k;
+}
+
+TEST(SplineHermite, BadSlopesNameTheItem) {
+  EXPECT_THAT(input_error([] { CubicSpline::hermite({0.0, 1.0, 2.0}, {0, 1, 2}, {0.0, 1.0}); }),
+              HasSubstr("x has 3 values but slopes has 2"));
+  EXPECT_THAT(input_error([] {
+                CubicSpline::hermite({0.0, 1.0, 2.0}, {0, 1, 2},
+                                     {0.0, std::numeric_limits<double>::quiet_NaN(), 1.0});
+              }),
+              HasSubstr("spline slope[1] must be finite"));
+  EXPECT_THAT(input_error([] { CubicSpline::hermite({0.0, 0.0, 2.0}, {0, 1, 2}, {0, 0, 0}); }),
+              HasSubstr("x[1] = 0 <= x[0] = 0"));
+}
+
+}  // namespace
