@@ -97,8 +97,8 @@ TWOLINK_HOT_PATH double relative_errors(std::span<const double> speed,
     profile_speed[i] = wanted;
     error[i] = (speed[i] - wanted) / std::max(std::max(speed[i], wanted), kZeroSpeed);
   }
-  double sum = 0.0;
-  for (double e : error) sum += e * e;
+  // Eigen sums in several lanes at once; a plain loop would wait for each add.
+  const double sum = Eigen::Map<const Eigen::VectorXd>(error.data(), static_cast<Eigen::Index>(n)).squaredNorm();
   return std::sqrt(sum / static_cast<double>(n));
 }
 
@@ -178,8 +178,9 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
           (speed[i] + speed[i + 1]) / std::max(target[i] + target[i + 1], kZeroSpeed);
     for (std::size_t i = 0; i + 1 < n; ++i)
       lambda_bar[i] = target[i] + target[i + 1] == 0.0 ? 1.0 : lambda_bar[i];
-    double lambda_sum = 0.0;
-    for (double l : lambda_bar) lambda_sum += l * l;
+    const double lambda_sum =
+        Eigen::Map<const Eigen::VectorXd>(lambda_bar.data(), static_cast<Eigen::Index>(n - 1))
+            .squaredNorm();
     result.history.push_back({k, times.back() - times.front(), error_norm,
                               std::sqrt(lambda_sum / static_cast<double>(n - 1))});
     if (k == options.iterations) break;
