@@ -17,6 +17,20 @@ void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
   for (std::size_t i = 0; i + 1 < n; ++i) steps_[i] = 3.0 * (knot_angles[i + 1] - knot_angles[i]);
 }
 
+TWOLINK_HOT_PATH void RestSplineSolver::knot_velocities(std::span<const double> t,
+                                                        std::vector<Vec2>& velocities) {
+  assert(t.size() == steps_.size());
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) inverse_dt_[i] = 1.0 / (t[i + 1] - t[i]);
+  solve(velocities);
+}
+
+TWOLINK_HOT_PATH void RestSplineSolver::knot_velocities_from_intervals(
+    std::span<const double> dt, std::vector<Vec2>& velocities) {
+  assert(dt.size() + 1 == steps_.size());
+  for (std::size_t i = 0; i < dt.size(); ++i) inverse_dt_[i] = 1.0 / dt[i];
+  solve(velocities);
+}
+
 // Row i (1 <= i <= N-2) of the clamped spline system, divided by dt_{i-1} dt_i
 // (g_i = 1 / dt_i, D_i = phi_{i+1} - phi_i):
 //   g_{i-1} s_{i-1} + b_i s_i + g_i s_{i+1} = r_i,
@@ -31,15 +45,12 @@ void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
 // once (a twisted factorization; from the bottom the continuants are phi_i, the
 // pivots e_i = phi_i / phi_{i+1}) so that the two chains overlap and each pair of
 // divisions is one packed instruction; they meet at row k.
-TWOLINK_HOT_PATH void RestSplineSolver::knot_velocities(std::span<const double> t,
-                                                        std::vector<Vec2>& velocities) {
-  const std::size_t n = t.size();
-  assert(n == steps_.size());
+TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
+  const std::size_t n = steps_.size();
   velocities.assign(n, Vec2::Zero());
   if (n < 3) return;  // no interior knot: at rest throughout
   const std::size_t last = n - 1;
-  double* g = inverse_dt_.data();
-  for (std::size_t i = 0; i < last; ++i) g[i] = 1.0 / (t[i + 1] - t[i]);
+  const double* g = inverse_dt_.data();
   const auto rhs = [&](std::size_t i) {
     return g[i - 1] * g[i - 1] * steps_[i - 1] + g[i] * g[i] * steps_[i];
   };

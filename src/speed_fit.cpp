@@ -52,20 +52,29 @@ class KnotSpeedEvaluator {
   /// vb_i at knot times `t` into `speed` (both of N values).
   TWOLINK_HOT_PATH void speeds(std::span<const double> t, std::span<double> speed) {
     solver_.knot_velocities(t, velocities_);
-    const std::size_t n = t.size();
+    speeds_of_velocities(speed);
+  }
+  /// The same from the N-1 knot intervals.
+  TWOLINK_HOT_PATH void speeds_from_intervals(std::span<const double> dt, std::span<double> speed) {
+    solver_.knot_velocities_from_intervals(dt, velocities_);
+    speeds_of_velocities(speed);
+  }
+
+ private:
+  TWOLINK_HOT_PATH void speeds_of_velocities(std::span<double> speed) const {
+    const std::size_t n = speed.size();
     for (std::size_t i = 0; i < n; ++i) {
       const double elbow_rate = velocities_[i][0] + velocities_[i][1];  // phi1' + phi2'
       const double across = link1_frame_[i][0] * elbow_rate;
       const double along = l1_ * velocities_[i][0] + link1_frame_[i][1] * elbow_rate;
       speed[i] = across * across + along * along;
     }
-    // Square roots two at a time (Eigen's packet sqrt), then the rest threshold.
+    // Square roots several at a time (Eigen's packet sqrt), then the rest threshold.
     auto v = Eigen::Map<Eigen::ArrayXd>(speed.data(), static_cast<Eigen::Index>(n));
     v = v.sqrt();
     for (double& x : speed) x = x < kZeroSpeed ? 0.0 : x;
   }
 
- private:
   detail::RestSplineSolver solver_;
   double l1_;
   std::vector<Vec2> link1_frame_;  // (-l2 sin phi2, l2 cos phi2) at each knot
@@ -163,12 +172,14 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
   std::copy(initial_knot_times.begin(), initial_knot_times.end(), result.knots.col(0).data());
   // Buffers reused by every iteration; each iteration's knot times and speeds are
   // written in place into the history.
-  std::vector<double> lambda_bar(n - 1), target, error;
+  std::vector<double> lambda_bar(n - 1), target, error, intervals(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) intervals[i] = initial_knot_times[i + 1] - initial_knot_times[i];
   KnotSpeedEvaluator evaluator(arm, knot_angles);
   for (int k = 0;; ++k) {
     const std::span<double> times(result.knots.col(2 * k).data(), n);
     const std::span<double> speed(times.data() + n, n);
-    evaluator.speeds(times, speed);
+    // From the intervals: the solve need not wait for the running sum of the times.
+    evaluator.speeds_from_intervals(intervals, speed);
     profile_speeds_at_knots(profile, times, target);
     const double error_norm = relative_errors(speed, target, error);
     // lambda_bar_i = (vb_i + vb_{i+1}) / (vbs_i + vbs_{i+1}): eqs. 16-17 combined.
@@ -186,10 +197,10 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
     if (k == options.iterations) break;
     // Stretch each interval by its clamped factor: the next iteration's knot times.
     const auto& [lo, hi] = k == 0 ? options.first_clamp : options.clamp;
+    for (std::size_t i = 0; i + 1 < n; ++i) intervals[i] *= std::clamp(lambda_bar[i], lo, hi);
     double* next = times.data() + 2 * n;
     next[0] = times[0];
-    for (std::size_t i = 0; i + 1 < n; ++i)
-      next[i + 1] = next[i] + std::clamp(lambda_bar[i], lo, hi) * (times[i + 1] - times[i]);
+    for (std::size_t i = 0; i + 1 < n; ++i) next[i + 1] = next[i] + intervals[i];
   }
   result.best_iteration = select_best_iteration(result.history, options.plateau);
   return result;

@@ -118,7 +118,9 @@ TEST(SpeedFit, FirstUpdateIsClampedThenTheWiderClampApplies) {
     EXPECT_NEAR(times.back() - times.front(), fit.history[static_cast<std::size_t>(k)].tf, 1e-15);
     const auto speeds = fit.knot_speeds(k);
     const auto expected = knot_tip_speeds(arm, phi, {times.begin(), times.end()});
-    EXPECT_EQ(std::vector<double>(speeds.begin(), speeds.end()), expected) << "iteration " << k;
+    // The fit solves from its intervals, not from differences of the times: round-off.
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      EXPECT_NEAR(speeds[i], expected[i], 1e-12 * expected[i]) << "iteration " << k << ", knot " << i + 1;
   }
 }
 
