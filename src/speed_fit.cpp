@@ -67,12 +67,12 @@ class KnotSpeedEvaluator {
       const double elbow_rate = velocities_[i][0] + velocities_[i][1];  // phi1' + phi2'
       const double across = link1_frame_[i][0] * elbow_rate;
       const double along = l1_ * velocities_[i][0] + link1_frame_[i][1] * elbow_rate;
-      speed[i] = across * across + along * along;
+      const double squared = across * across + along * along;
+      speed[i] = squared < kZeroSpeed * kZeroSpeed ? 0.0 : squared;  // v < kZeroSpeed: 0
     }
-    // Square roots several at a time (Eigen's packet sqrt), then the rest threshold.
+    // Square roots several at a time (Eigen's packet sqrt).
     auto v = Eigen::Map<Eigen::ArrayXd>(speed.data(), static_cast<Eigen::Index>(n));
     v = v.sqrt();
-    for (double& x : speed) x = x < kZeroSpeed ? 0.0 : x;
   }
 
   detail::RestSplineSolver solver_;
@@ -183,21 +183,24 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
     profile_speeds_at_knots(profile, times, target);
     const double error_norm = relative_errors(speed, target, error);
     // lambda_bar_i = (vb_i + vb_{i+1}) / (vbs_i + vbs_{i+1}): eqs. 16-17 combined.
-    // The same bound on the denominator; lambda_bar_i = 1 where vbs_i + vbs_{i+1} = 0.
+    // The same bound on the denominator as in relative_errors, so that the divisions
+    // vectorize; then lambda_bar_i = 1 where vbs_i + vbs_{i+1} = 0, and each interval
+    // is stretched by its clamped factor.
     for (std::size_t i = 0; i + 1 < n; ++i)
       lambda_bar[i] =
           (speed[i] + speed[i + 1]) / std::max(target[i] + target[i + 1], kZeroSpeed);
-    for (std::size_t i = 0; i + 1 < n; ++i)
+    const auto& [lo, hi] = k == 0 ? options.first_clamp : options.clamp;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
       lambda_bar[i] = target[i] + target[i + 1] == 0.0 ? 1.0 : lambda_bar[i];
+      intervals[i] *= std::clamp(lambda_bar[i], lo, hi);
+    }
     const double lambda_sum =
         Eigen::Map<const Eigen::VectorXd>(lambda_bar.data(), static_cast<Eigen::Index>(n - 1))
             .squaredNorm();
     result.history.push_back({k, times.back() - times.front(), error_norm,
                               std::sqrt(lambda_sum / static_cast<double>(n - 1))});
     if (k == options.iterations) break;
-    // Stretch each interval by its clamped factor: the next iteration's knot times.
-    const auto& [lo, hi] = k == 0 ? options.first_clamp : options.clamp;
-    for (std::size_t i = 0; i + 1 < n; ++i) intervals[i] *= std::clamp(lambda_bar[i], lo, hi);
+    // The next iteration's knot times.
     double* next = times.data() + 2 * n;
     next[0] = times[0];
     for (std::size_t i = 0; i + 1 < n; ++i) next[i + 1] = next[i] + intervals[i];
