@@ -91,9 +91,11 @@ std::vector<Vec2> inverse_kinematics(const ArmParams& arm, const std::vector<Vec
   for (std::size_t i = 0; i < knots.size(); ++i) {
     Vec2 phi = solve_ik(arm, knots[i], elbow, i + 1);
     if (!angles.empty()) {
-      // Unwrap phi1: take the 2 pi branch nearest the previous knot.
-      const double previous = angles.back()[0];
-      phi[0] += 2.0 * std::numbers::pi * std::round((previous - phi[0]) / (2.0 * std::numbers::pi));
+      // Unwrap phi1: take the 2 pi branch nearest the previous knot. Within pi of
+      // it the nearest branch is this one (the rounding below would give 0).
+      const double gap = angles.back()[0] - phi[0];
+      if (std::abs(gap) >= std::numbers::pi)
+        phi[0] += 2.0 * std::numbers::pi * std::round(gap / (2.0 * std::numbers::pi));
     }
     angles.push_back(phi);
   }
