@@ -50,9 +50,12 @@ inline void check_increasing(const char* what, const char* symbol, const std::ve
   // One branch-free pass for the usual case (this check runs in every refit);
   // only bad data walks the points again to name the first bad one.
   bool ok = true;
-  for (std::size_t i = 0; i < x.size(); ++i) ok &= std::isfinite(x[i]) & (i == 0 || x[i] > x[i - 1]);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    ok &= std::isfinite(x[i]) & (i == 0 || x[i] > x[i - 1]);
   if (ok) return;
-  const auto item = [&](std::size_t j) { return std::string(symbol) + "[" + std::to_string(j) + "]"; };
+  const auto item = [&](std::size_t j) {
+    return std::string(symbol) + "[" + std::to_string(j) + "]";
+  };
   for (std::size_t i = 0; i < x.size(); ++i) {
     require_finite([&] { return std::string(what) + " " + item(i); }, x[i]);
     if (i > 0 && !(x[i] > x[i - 1]))

@@ -107,7 +107,8 @@ TWOLINK_HOT_PATH double relative_errors(std::span<const double> speed,
     error[i] = (speed[i] - wanted) / std::max(std::max(speed[i], wanted), kZeroSpeed);
   }
   // Eigen sums in several lanes at once; a plain loop would wait for each add.
-  const double sum = Eigen::Map<const Eigen::VectorXd>(error.data(), static_cast<Eigen::Index>(n)).squaredNorm();
+  const auto errors = Eigen::Map<const Eigen::VectorXd>(error.data(), static_cast<Eigen::Index>(n));
+  const double sum = errors.squaredNorm();
   return std::sqrt(sum / static_cast<double>(n));
 }
 
@@ -173,7 +174,8 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
   // Buffers reused by every iteration; each iteration's knot times and speeds are
   // written in place into the history.
   std::vector<double> lambda_bar(n - 1), target, error, intervals(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) intervals[i] = initial_knot_times[i + 1] - initial_knot_times[i];
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    intervals[i] = initial_knot_times[i + 1] - initial_knot_times[i];
   KnotSpeedEvaluator evaluator(arm, knot_angles);
   for (int k = 0;; ++k) {
     const std::span<double> times(result.knots.col(2 * k).data(), n);

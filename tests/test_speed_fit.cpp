@@ -120,7 +120,8 @@ TEST(SpeedFit, FirstUpdateIsClampedThenTheWiderClampApplies) {
     const auto expected = knot_tip_speeds(arm, phi, {times.begin(), times.end()});
     // The fit solves from its intervals, not from differences of the times: round-off.
     for (std::size_t i = 0; i < expected.size(); ++i)
-      EXPECT_NEAR(speeds[i], expected[i], 1e-12 * expected[i]) << "iteration " << k << ", knot " << i + 1;
+      EXPECT_NEAR(speeds[i], expected[i], 1e-12 * expected[i])
+          << "iteration " << k << ", knot " << i + 1;
   }
 }
 

@@ -63,7 +63,9 @@ struct SpeedFitResult {
   /// Column 2k: iteration k's knot times [s]; column 2k + 1: its knot speeds vb_i [m/s].
   Eigen::MatrixXd knots;
 
-  const SpeedFitIteration& best() const { return history[static_cast<std::size_t>(best_iteration)]; }
+  const SpeedFitIteration& best() const {
+    return history[static_cast<std::size_t>(best_iteration)];
+  }
   std::span<const double> knot_times(int iteration) const { return column(2 * iteration); }
   std::span<const double> knot_speeds(int iteration) const { return column(2 * iteration + 1); }
 
