@@ -4,6 +4,7 @@
 #include <twolink/path.hpp>
 
 #include "check.hpp"
+#include "multiversion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -199,7 +200,7 @@ class Solver {
   // Backward pass: controllable sets K_i (Pham & Pham 2018, sec. IV), then the
   // greedy forward pass (sec. V). Returns the grid index from which no motion
   // reaches the end at rest, or nullopt on success.
-  std::optional<std::size_t> solve() {
+  TWOLINK_HOT_PATH std::optional<std::size_t> solve() {
     auto& k = ws_.k;
     auto& x = ws_.x;
     k[n_] = {0.0, 0.0};  // rest at the end
@@ -379,7 +380,7 @@ class Solver {
     return {lo, hi};
   }
 
-  StageCheck check_stage(std::size_t i) const {
+  TWOLINK_HOT_PATH StageCheck check_stage(std::size_t i) const {
     const auto& lim = input_.limits;
     const PathPoint& p0 = grid(i);
     const PathPoint& p1 = grid(i + 1);
