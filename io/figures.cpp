@@ -529,18 +529,26 @@ Figure two_joint_figure(const PlanFolder& p, const std::string& name, const std:
     const auto ju = static_cast<std::size_t>(j);
     const int col = j + 2;
     const int ls_final = j == 0 ? 1 : 3;
-    double top = std::max(max_abs(p.initial.col(spec.column[j])),
-                          max_abs(p.trajectory.col(spec.column[j])));
+    // The range shows the final motion and the limit. The initial trajectory's
+    // peaks (before scaling, often far beyond the limits) would squash it: past
+    // 1.5 times that range they are clipped, and the legend says how far they go.
+    const double initial_peak = max_abs(p.initial.col(spec.column[j]));
+    double top = max_abs(p.trajectory.col(spec.column[j]));
     if (spec.limit) top = std::max(top, (*spec.limit)[ju]);
+    const bool clip_initial = initial_peak > 1.5 * top && top > 0.0;
+    if (!clip_initial) top = std::max(top, initial_peak);
     top = top > 0.0 ? 1.12 * top : 1.0;
     b += fmt::format("set yrange [{}:{}]\n", num(-top), num(top));
+    const std::string initial_key =
+        clip_initial ? q(fmt::format("initial (clipped, peak {})", fixed(initial_peak, 2)))
+                     : initial_title(p);
     b += time_axis(t_end);
     if (j == 0) b += "unset xlabel\n";
     b += "set ylabel " + q(fmt::format("{} {} [{}]", joint[j], spec.quantity[j], spec.unit)) +
          "\n";
     b += fmt::format("plot '{}.dat' index '[initial]' using 1:{} with lines ls {} title {}, \\\n"
                      "  '' index '[final]' using 1:{} with lines ls {} title {}",
-                     name, col, ls_final + 1, initial_title(p), col, ls_final, final_title(p));
+                     name, col, ls_final + 1, initial_key, col, ls_final, final_title(p));
     if (spec.limit)
       b += fmt::format(", \\\n  '' index '[limit{}]' using 1:2 with lines ls 10 title {}", j + 1,
                        q(fmt::format("limit ±{} {}", num((*spec.limit)[ju]), spec.unit)));

@@ -274,6 +274,34 @@ PAPER_CHECK(LimitLinesAreTheConfiguredLimits) {
   EXPECT_EQ(read_blocks(PaperPlot::figures() / "joint_torques.dat").count("limit1"), 0u);
 }
 
+// The initial trajectory's accelerations (before scaling) peak far beyond the
+// limits: the range follows the final motion and the limits, and the key says
+// the initial curve is clipped and how far it goes. The velocities stay whole.
+PAPER_CHECK(AccelerationRangeShowsTheFinalMotionNotTheInitialPeaks) {
+  const auto limits = io::paper_example_config(61).plan.limits;
+  const auto blocks = read_blocks(PaperPlot::figures() / "joint_accelerations.dat");
+  const std::string script = read_file(PaperPlot::figures() / "joint_accelerations.gp");
+  std::size_t at = 0;
+  for (int j = 0; j < 2; ++j) {
+    double initial_peak = 0.0, final_peak = 0.0;
+    const auto col = static_cast<std::size_t>(1 + j);
+    for (const auto& r : blocks.at("initial")) initial_peak = std::max(initial_peak, std::abs(r[col]));
+    for (const auto& r : blocks.at("final")) final_peak = std::max(final_peak, std::abs(r[col]));
+    const double shown = std::max(final_peak, limits.acceleration[j]);
+    ASSERT_GT(initial_peak, 1.5 * shown) << "joint " << j + 1 << ": the case no longer clips";
+    at = script.find("set yrange [", at);
+    ASSERT_NE(at, std::string::npos);
+    const double top = std::stod(script.substr(script.find(':', at) + 1));
+    EXPECT_NEAR(top, 1.12 * shown, 1e-9 * shown) << "joint " << j + 1;
+    char key[64];
+    std::snprintf(key, sizeof key, "initial (clipped, peak %.2f)", initial_peak);
+    EXPECT_NE(script.find(key), std::string::npos) << "joint " << j + 1 << ": " << key;
+    ++at;
+  }
+  EXPECT_EQ(read_file(PaperPlot::figures() / "joint_velocities.gp").find("clipped"),
+            std::string::npos);
+}
+
 PAPER_CHECK(PosesEndAtTheirKnots) {
   const auto blocks = read_blocks(PaperPlot::figures() / "path.dat");
   const auto knots = read_csv_rows(*PaperPlot::dir_ / "knots.csv");
