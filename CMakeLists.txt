@@ -13,7 +13,7 @@ option(TWOLINK_BUILD_APP "Build the twolink command-line tool" ON)
 option(TWOLINK_BUILD_TESTS "Build the tests" ON)
 option(TWOLINK_BUILD_BENCHMARKS "Build the benchmarks (twolink_bench)" ON)
 option(TWOLINK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-option(TWOLINK_MULTIVERSION "Also compile the speed fit for x86-64-v3 (AVX2, FMA), chosen at load time" ON)
+option(TWOLINK_MULTIVERSION "Also compile the hot loops (speed fit, optimal solver) for x86-64-v3 (AVX2, FMA), chosen at load time" ON)
 
 include(GNUInstallDirs)
 
