@@ -2,7 +2,9 @@
 
 #include <twolink/types.hpp>
 
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 namespace twolink::io {
@@ -51,6 +53,21 @@ void write_directory_atomically(const fs::path& target,
     fs::remove_all(temporary, ignored);
     throw;
   }
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot read " + file.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace twolink::io

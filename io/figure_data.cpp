@@ -1,12 +1,12 @@
 #include "figure_data.hpp"
 
+#include "atomic_dir.hpp"
+
 #include <twolink/dynamics.hpp>
 #include <twolink/version.hpp>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-
-#include <fstream>
 
 namespace twolink::io {
 
@@ -15,13 +15,6 @@ namespace {
 using nlohmann::json;
 
 json pair(const Vec2& v) { return json::array({v[0], v[1]}); }
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-}
 
 std::string initial_trajectory_csv(const ArmParams& arm, const JointTrajectory& traj, double rate) {
   const double t0 = traj.knot_times().front();

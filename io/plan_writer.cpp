@@ -1,5 +1,6 @@
 #include "plan_writer.hpp"
 
+#include "atomic_dir.hpp"
 #include "figure_data.hpp"
 
 #include <twolink/path.hpp>
@@ -7,8 +8,6 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-
-#include <fstream>
 
 namespace twolink::io {
 
@@ -44,13 +43,6 @@ json summary_head(const PlanInput& in, const char* method) {
 
 // Empty field for "no value", the shortest round-trip form otherwise.
 std::string field(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-}
 
 std::string trajectory_csv(const std::vector<Sample>& samples) {
   std::string csv = std::string(kTrajectoryHeader) + "\n";
