@@ -105,3 +105,9 @@ twolink_add_test(test_campaign)
 
 twolink_add_test(test_regressions)
 target_link_libraries(test_regressions PRIVATE twolink_io)
+
+# Each method's plan folder on the examples, against the files pinned in tests/golden/.
+if(TARGET twolink_io)
+  twolink_add_test(test_golden)
+  target_link_libraries(test_golden PRIVATE twolink_io nlohmann_json::nlohmann_json)
+endif()
