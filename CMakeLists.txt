@@ -83,6 +83,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/twolink/version.hpp @ONLY)
 
 add_library(twolink
+  src/method.cpp
+  src/motion.cpp
+  src/status.cpp
+  src/problem.cpp
+  src/limits.cpp
+  src/options.cpp
+  src/paper_arm.cpp
   src/arm.cpp
   src/spline.cpp
   src/rest_spline.cpp
@@ -93,7 +100,8 @@ add_library(twolink
   src/speed_fit.cpp
   src/dynamics.cpp
   src/limit_checks.cpp
-  src/paper_method.cpp
+  src/paper/plan_paper.cpp
+  src/paper/entry.cpp
   src/tip_speed.cpp
   src/geometric_path.cpp
   src/path_refinement.cpp
@@ -105,6 +113,7 @@ add_library(twolink
   src/optimal/time_law.cpp
   src/optimal/profile_report.cpp
   src/optimal/plan_optimal.cpp
+  src/optimal/entry.cpp
   src/result.cpp
   src/planner.cpp
   src/jerk/grid.cpp src/jerk/ipm.cpp src/jerk/ipm_blocks.cpp src/jerk/ipm_kkt.cpp src/jerk/nlp.cpp src/jerk/check.cpp src/jerk/law.cpp src/jerk/plan.cpp

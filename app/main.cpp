@@ -106,8 +106,9 @@ int run_plan(const PlanCommand& cmd) {
                    result.status.message.c_str());
     return exit_code(result.status);
   }
+  std::vector<std::string> written;
   io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
-    io::write_plan_files(dir, result, samples, config.output.rate);
+    written = io::write_plan_files(dir, result, samples, config.output.rate);
     if (cmd.ros)
       io::write_text(dir / io::plan_folder::kJointTrajectory.name,
                      io::joint_trajectory_yaml(result, config.joints));
@@ -116,8 +117,7 @@ int run_plan(const PlanCommand& cmd) {
   if (!cmd.quiet) {
     app::print_plan_summary(stdout, result);
     std::string files;
-    for (const auto& f : io::plan_folder::files_of(result.method))
-      files += (files.empty() ? "" : ",") + std::string(f.name);
+    for (const auto& f : written) files += (files.empty() ? "" : ",") + f;
     if (cmd.ros) files += "," + std::string(io::plan_folder::kJointTrajectory.name);
     std::printf("  wrote %s/{%s}%s\n", cmd.output.c_str(), files.c_str(),
                 cmd.plot ? " and figures/" : "");

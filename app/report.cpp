@@ -16,6 +16,9 @@ namespace twolink::app {
 
 namespace {
 
+// The output rate of the method's report tables: the CLI report reads no table.
+constexpr double kReportRate = 100.0;
+
 std::string ratio_line(const char* what, const Vec2& peak, const Vec2& limit, const char* unit) {
   return fmt::format(
       "  {:<13} joint 1 {:.4f} / {:.4f} {} ({:5.1f} %), joint 2 {:.4f} / {:.4f} {} ({:5.1f} %)\n",
@@ -26,52 +29,6 @@ std::string ratio_line(const char* what, const Vec2& peak, const Vec2& limit, co
 }  // namespace
 
 namespace {
-
-void paper_lines(std::string& s, const Result& r, const PaperDetails& d) {
-  s += fmt::format("twolink plan: {} knots, initial tf {:.4f} s{}\n", r.problem.knots.size(),
-                   d.initial_peaks.tf, d.options.tf ? "" : " (tf auto)");
-  s += fmt::format(
-      "  linear scaling ({}): lambda1 {:.6f}, lambda2 {:.6f}{}, lambda {:.6f} -> tf {:.4f} s\n",
-      to_string(d.linear.variant), d.linear.lambda1, d.linear.lambda2,
-      r.problem.speed_limit ? fmt::format(", lambda3 {:.6f}", d.linear.lambda3) : "",
-      d.linear.lambda, d.scaled.duration());
-  if (d.speed_fit) {
-    const auto& best = d.speed_fit->best();
-    s += fmt::format(
-        "  speed fit: {} iterations, selected {} (error norm {:.6f}, lambda norm {:.6f})\n",
-        d.speed_fit->history.size() - 1, best.iteration, best.error_norm, best.lambda_norm);
-  } else {
-    s += "  speed fit: none (no speed_profile)\n";
-  }
-  if (d.limit_rescale > 1.0)
-    s += fmt::format("  the speed fit broke a limit: rescaled by {:.6f} (tf {:.4f} -> {:.4f} s)\n",
-                     d.limit_rescale, d.fitted_peaks.tf, d.final_peaks.tf);
-  s += fmt::format("  final tf {:.4f} s\n", r.duration);
-}
-
-void optimal_lines(std::string& s, const Result& r, const OptimalDetails& d) {
-  s += fmt::format("twolink plan (optimal): {} knots, {} grid points, {} refinement rounds\n",
-                   r.problem.knots.size(), d.law.s.size(), d.refinements);
-  if (d.jerk)
-    s += fmt::format(
-        "  tf {:.4f} s (time-optimal jerk-limited; {:.4f} s without jerk limits; {} stages, "
-        "{} solver iterations)\n",
-        r.duration, d.jerk->jerk_free_duration, d.jerk->stages, d.jerk->iterations);
-  else
-    s += fmt::format("  tf {:.4f} s (time-optimal along the fixed path)\n", r.duration);
-}
-
-void profile_lines(std::string& s, const Result& r) {
-  const auto* d = r.optimal();
-  if (!d || !r.knot_speed_error) return;
-  s += fmt::format("  profile: error norm at knots {:.3g}, tip speed at most {:.2g} m/s above it\n",
-                   r.knot_speed_error->error_norm, std::max(0.0, d->max_profile_excess));
-  if (d->profile_shortfalls.empty()) s += "  profile followed everywhere (within 0.001 m/s)\n";
-  for (const auto& f : d->profile_shortfalls)
-    s += fmt::format("  limits keep the tip below the profile on knots {}-{} (t {:.2f}-{:.2f} s), "
-                     "by up to {:.4f} m/s\n",
-                     f.knot_from, f.knot_to, f.t_from, f.t_to, f.max_deficit);
-}
 
 // The geometry's deviation and the tip-speed cap.
 void task_lines(std::string& s, const Result& r) {
@@ -95,10 +52,7 @@ void print_plan_summary(std::FILE* out, const Result& r) {
     std::fputs(s.c_str(), out);
     return;
   }
-  if (const auto* d = r.paper())
-    paper_lines(s, r, *d);
-  else
-    optimal_lines(s, r, *r.optimal());
+  for (const auto& line : method_entry(r.method).report(r, kReportRate).lines) s += line + "\n";
   s += ratio_line("velocity", r.maxima.velocity, lim.velocity, "rad/s");
   s += ratio_line("acceleration", r.maxima.acceleration, lim.acceleration, "rad/s^2");
   const Vec2 tau = r.max_torque();
@@ -114,9 +68,8 @@ void print_plan_summary(std::FILE* out, const Result& r) {
     s += fmt::format(
         "  jerk          joint 1 {:.3f} rad/s^3, joint 2 {:.3f} rad/s^3 (no jerk limits)\n",
         jerk[0], jerk[1]);
-  profile_lines(s, r);
   task_lines(s, r);
-  if (r.limits_ok())
+  if (r.checks.all_hold())
     s += "  limits hold\n";
   else
     s += fmt::format("  LIMITS EXCEEDED ({}): {}\n", r.status.name(), r.status.message);
@@ -125,29 +78,37 @@ void print_plan_summary(std::FILE* out, const Result& r) {
 
 void print_paper_comparison(std::FILE* out, int knot_count, const Result& result) {
   const auto paper = io::paper_reported(knot_count);
-  const PaperDetails& plan = *result.paper();
-  const auto& fit = *plan.speed_fit;
+  // The paper method's report: its initial stage and its speed fit.
+  const MethodReport report = method_entry(result.method).report(result, kReportRate);
+  const ReportValue* initial = find(report.summary, "initial");
+  const ReportValue* fit = find(report.summary, "speed_fit");
+  if (initial == nullptr || fit == nullptr || fit->find("history") == nullptr)
+    throw InputError("the paper comparison needs a plan of method paper with a speed profile");
+  const auto& history = std::get<ReportValue::Array>(fit->find("history")->value);
+  const int best = static_cast<int>(fit->find("best_iteration")->number());
+  const double best_error = history[static_cast<std::size_t>(best)].find("error_norm")->number();
+  const auto& initial_velocity = std::get<ReportValue::Array>(initial->find("max_velocity")->value);
   // First iteration whose error is within 2x of the final one: "nearly converged".
   int near = 0;
-  for (const auto& it : fit.history)
-    if (it.error_norm <= 2.0 * fit.best().error_norm) {
-      near = it.iteration;
+  for (const auto& it : history)
+    if (it.find("error_norm")->number() <= 2.0 * best_error) {
+      near = static_cast<int>(it.find("iteration")->number());
       break;
     }
   std::string s;
   s += fmt::format("\nPaper example, N = {}          paper        twolink\n", knot_count);
   s += fmt::format("  initial tf [s]               {:<12.4f} {:.4f}\n", paper.initial_tf,
-                   plan.initial_peaks.tf);
+                   initial->find("tf")->number());
   s += fmt::format("  initial peak |phi1'| [rad/s] ~{:<11.1f} {:.4f}\n",
-                   paper.initial_peak_velocity[0], plan.initial_peaks.max_velocity[0]);
+                   paper.initial_peak_velocity[0], initial_velocity[0].number());
   s += fmt::format("  initial peak |phi2'| [rad/s] ~{:<11.1f} {:.4f}\n",
-                   paper.initial_peak_velocity[1], plan.initial_peaks.max_velocity[1]);
+                   paper.initial_peak_velocity[1], initial_velocity[1].number());
   s += fmt::format("  final tf [s]                 {:<12.1f} {:.4f}\n", paper.final_tf,
-                   plan.final_peaks.tf);
+                   result.duration);
   s += fmt::format("  final peak |phi1'| [rad/s]   ~{:<11.1f} {:.4f}\n", paper.final_shoulder_peak,
-                   plan.final_peaks.max_velocity[0]);
+                   result.maxima.velocity[0]);
   s += fmt::format("  error norm (selected)        ~{:<11.4f} {:.6f} (iteration {})\n",
-                   paper.error_norm_plateau, fit.best().error_norm, fit.best_iteration);
+                   paper.error_norm_plateau, best_error, best);
   s += fmt::format("  iterations to near converg.  ~{:<11d} {} (error within 2x of final)\n",
                    paper.iterations_to_near_convergence, near);
   std::fputs(s.c_str(), out);

@@ -3,6 +3,7 @@
 // number of knots should be linear). The jerk-free TOPP-RA pass it starts from
 // is included.
 #include <twolink/io/method_comparison.hpp>
+#include <twolink/optimal.hpp>
 
 #include <twolink/planner.hpp>
 
@@ -20,7 +21,7 @@ void run(benchmark::State& state, int knots, const Vec2& jerk = Vec2(0.5, 1.0)) 
   MethodOptions options;
   options.method = Method::optimal;
   const Result result = bench::plan_repeatedly(state, problem, options);
-  if (const auto* d = result.optimal(); d && d->jerk)
+  if (const auto* d = result.details_as<OptimalDetails>(); d && d->jerk)
     state.counters["iterations"] = d->jerk->iterations, state.counters["rounds"] = d->refinements,
     state.counters["ratio"] = d->limit_ratio;
 }

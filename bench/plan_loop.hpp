@@ -23,7 +23,7 @@ inline Result plan_repeatedly(benchmark::State& state, const Problem& problem,
     benchmark::ClobberMemory();
   }
   state.counters["tf_s"] = result.duration;
-  state.counters["limits_ok"] = result.limits_ok() ? 1.0 : 0.0;
+  state.counters["limits_ok"] = result.checks.all_hold() ? 1.0 : 0.0;
   const StatusCode code = result.status.code;
   if (code != StatusCode::ok && code != StatusCode::limits_exceeded)
     state.SkipWithError(result.status.message.c_str());

@@ -26,7 +26,7 @@ int main() {
     twolink::MethodOptions options;
     options.method = method;
     const twolink::Result result = twolink::plan(problem, options);  // throws only on bad input
-    const auto& limits = result.limits;
+    const auto& limits = result.checks;
     std::printf("%-7s  status %-15s  duration %8.4f s  max|phi'|/VL (%.4f, %.4f)  "
                 "max|phi''|/AL (%.4f, %.4f)  error norm %.2e\n",
                 std::string(twolink::to_string(method)).c_str(),

@@ -33,7 +33,7 @@ int main() {
               std::string(status.name()).c_str());
 
   constexpr double kRate = 1000.0;  // [Hz]
-  twolink::State state;             // caller storage, reused every cycle
+  twolink::JointState state;        // caller storage, reused every cycle
   twolink::Vec2 peak_tau = twolink::Vec2::Zero();
   const auto cycles = static_cast<long>(std::ceil(result.duration * kRate)) + 100;  // and rest
   for (long k = 0; k <= cycles; ++k) {

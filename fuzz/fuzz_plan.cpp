@@ -7,7 +7,7 @@
 // enabled only when the first byte is 0xFF, and then with at most 6 knots.
 #include "invariants.hpp"
 
-#include <twolink/paper_example.hpp>
+#include <twolink/paper_arm.hpp>
 #include <twolink/planner.hpp>
 
 #include <fuzzer/FuzzedDataProvider.h>

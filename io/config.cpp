@@ -7,7 +7,7 @@
 #include <twolink/io/limits.hpp>
 
 #include <twolink/geometric_path.hpp>
-#include <twolink/paper_example.hpp>
+#include <twolink/paper_arm.hpp>
 #include <twolink/path.hpp>
 
 #include <fmt/format.h>
@@ -70,24 +70,6 @@ SpeedProfile read_profile(const Reader& r, const YAML::Node& node) {
   return profile;
 }
 
-SpeedFitOptions read_speed_fit(const Reader& r, const YAML::Node& node) {
-  r.require_map(node, "speed_fit");
-  r.only_keys(node, "speed_fit",
-              {"iterations", "first_clamp", "clamp", "plateau", "enforce_limits"});
-  SpeedFitOptions o;
-  if (node["iterations"]) o.iterations = r.integer(node["iterations"], "speed_fit.iterations");
-  if (node["first_clamp"]) {
-    const auto v = r.numbers(node["first_clamp"], "speed_fit.first_clamp", 2);
-    o.first_clamp = {v[0], v[1]};
-  }
-  if (node["clamp"]) {
-    const auto v = r.numbers(node["clamp"], "speed_fit.clamp", 2);
-    o.clamp = {v[0], v[1]};
-  }
-  if (node["plateau"]) o.plateau = r.number(node["plateau"], "speed_fit.plateau");
-  return o;
-}
-
 // --- The task keys: geometric paths, the tip-speed cap, position limits -------
 
 bool read_flag(const Reader& r, const YAML::Node& node, const std::string& item) {
@@ -98,6 +80,58 @@ bool read_flag(const Reader& r, const YAML::Node& node, const std::string& item)
                (node.IsScalar() ? "'" + node.Scalar() + "'" : Reader::kind(node)));
   return value;
 }
+
+// The configuration's root as a method's option reader sees it: dotted keys,
+// and every message naming the source and the line.
+class YamlOptionReader final : public OptionReader {
+ public:
+  YamlOptionReader(const Reader& r, const YAML::Node& root) : r_(r), root_(root) {}
+
+  bool has(std::string_view key) const override {
+    const YAML::Node n = find(key);
+    return n.IsDefined() && !n.IsNull();
+  }
+  bool is_word(std::string_view key, std::string_view word) const override {
+    const YAML::Node n = find(key);
+    return n.IsScalar() && n.Tag() != "!" && n.Scalar() == word;
+  }
+  double number(std::string_view key) const override { return r_.number(find(key), name(key)); }
+  int integer(std::string_view key) const override { return r_.integer(find(key), name(key)); }
+  bool flag(std::string_view key) const override { return read_flag(r_, find(key), name(key)); }
+  std::string text(std::string_view key) const override { return r_.text(find(key), name(key)); }
+  std::vector<double> numbers(std::string_view key, std::size_t count) const override {
+    return r_.numbers(find(key), name(key), count);
+  }
+  void only_keys(std::string_view key, const std::vector<std::string>& allowed) const override {
+    const YAML::Node n = find(key);
+    r_.require_map(n, name(key));
+    r_.only_keys(n, name(key), {allowed.begin(), allowed.end()});
+  }
+  [[noreturn]] void fail(std::string_view key, const std::string& what) const override {
+    r_.fail(find(key), name(key), what);
+  }
+
+ private:
+  static std::string name(std::string_view key) { return std::string(key); }
+  // The node at a dotted key (undefined where a part is missing).
+  YAML::Node find(std::string_view key) const {
+    YAML::Node node;
+    node.reset(root_);
+    for (std::size_t start = 0;;) {
+      const auto dot = key.find('.', start);
+      const std::string part(key.substr(start, dot == std::string_view::npos ? dot : dot - start));
+      if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+      const YAML::Node next = node[part];
+      if (!next.IsDefined()) return next;
+      node.reset(next);
+      if (dot == std::string_view::npos) return node;
+      start = dot + 1;
+    }
+  }
+
+  const Reader& r_;
+  YAML::Node root_;
+};
 
 // Counts the documents of a YAML stream and finds the first one after the first
 // that holds anything (an empty document after a final '---' is harmless).
@@ -134,13 +168,6 @@ struct DocumentScan : YAML::EventHandler {
 };
 /// Documents a configuration may hold (one, then empty ones): bounds the scan.
 constexpr int kMaxDocuments = 64;
-
-void read_tf(const Reader& r, const YAML::Node& node, PaperOptions& paper) {
-  if (node.IsScalar() && node.Scalar() == "auto")
-    paper.tf.reset();
-  else
-    paper.tf = r.number(node, "tf");
-}
 
 }  // namespace
 
@@ -232,19 +259,23 @@ Config parse_config(const std::string& text, const std::string& source, const st
                      "(after '---')");
   if (!root.IsMap()) r.fail(root, "the configuration", "must be a mapping of keys to values");
   for (const auto& assignment : overrides) apply_override(root, assignment);
-  r.only_keys(root, "",
-              {"method", "arm", "elbow", "path", "tf", "limits", "linear_scaling", "speed_profile",
-               "speed_fit", "output", "speed_limit", "joints"});
+  // The task's keys, and every registered method's option keys.
+  std::set<std::string> keys{"method",        "arm",    "elbow",       "path",  "limits",
+                             "speed_profile", "output", "speed_limit", "joints"};
+  std::string method_names;
+  for (const Method& m : registered_methods()) {
+    for (const auto& k : method_entry(m).option_keys) keys.insert(k);
+    method_names += (method_names.empty() ? "'" : ", '") + m.name() + "'";
+  }
+  r.only_keys(root, "", keys);
   Config c;
   auto& p = c.problem;
-  auto& paper = c.method.paper;
-  // tf absent or `auto`: the initial spline is scaled to meet the binding limit.
   if (const auto method = root["method"]) {
     const auto m = r.text(method, "method");
     if (const auto parsed = method_from_string(m))
       c.method.method = *parsed;
     else
-      r.fail(method, "method", "must be 'paper' or 'optimal', got '" + m + "'");
+      r.fail(method, "method", "must be one of " + method_names + ", got '" + m + "'");
   }
   p.arm = root["arm"] ? read_arm(r, root["arm"]) : paper_arm();
   if (const auto elbow = root["elbow"]) {
@@ -261,27 +292,17 @@ Config parse_config(const std::string& text, const std::string& source, const st
   if (!root["path"]) r.fail(root, "the configuration", "needs the key 'path'");
   p.knots = read_path(r, root["path"], base_dir);
   read_path_geometry(r, root["path"], p);
-  if (root["tf"]) read_tf(r, root["tf"], paper);
   if (const auto cap = root["speed_limit"]) p.speed_limit = r.number(cap, "speed_limit");
   if (!root["limits"]) r.fail(root, "the configuration", "needs the key 'limits'");
   p.limits = read_limits(r, root["limits"]);
-  if (const auto ls = root["linear_scaling"]) {
-    const auto v = r.text(ls, "linear_scaling");
-    if (v == "paper")
-      paper.linear_scaling = LinearScalingVariant::paper;
-    else if (v == "tight")
-      paper.linear_scaling = LinearScalingVariant::tight;
-    else
-      r.fail(ls, "linear_scaling", "must be 'tight' or 'paper', got '" + v + "'");
-  }
   if (const auto sp = root["speed_profile"]; sp && sp.IsMap())
     p.arc_length_profile = read_arc_length_profile(r, sp);
   else if (sp && !sp.IsNull())
     p.profile = read_profile(r, sp);
   if (root["joints"]) c.joints = read_joints(r, root["joints"]);
-  if (root["speed_fit"]) paper.speed_fit = read_speed_fit(r, root["speed_fit"]);
-  if (const auto sf = root["speed_fit"]; sf && sf["enforce_limits"])
-    paper.enforce_limits = read_flag(r, sf["enforce_limits"], "speed_fit.enforce_limits");
+  // Every method's options: a configuration may carry options for any of them.
+  const YamlOptionReader options(r, root);
+  for (const Method& m : registered_methods()) method_entry(m).read_options(options, c.method);
   if (const auto out = root["output"]) {
     r.require_map(out, "output");
     r.only_keys(out, "output", {"rate"});
@@ -289,9 +310,8 @@ Config parse_config(const std::string& text, const std::string& source, const st
   }
   // Numbers are checked here too, so a bad value is reported before any work.
   validate(p);
-  validate(c.method.paper);
+  for (const Method& m : registered_methods()) method_entry(m).validate_options(c.method);
   if (p.profile) validate_fit_size(c.method.paper.speed_fit, p.knots.size());
-  validate(c.method.optimal);
   if (!(c.output.rate > 0.0) || !std::isfinite(c.output.rate))
     throw InputError(fmt::format("output.rate must be positive and finite, got {}", c.output.rate));
   return c;

@@ -306,8 +306,8 @@ void draw_plan(const fs::path& gnuplot, const PlanFolder& p, const fs::path& out
   if (!p.has_speed_fit())
     for (auto name : kProfileOnlyFigures)
       result.skipped.push_back(std::string(name) +
-                               (p.method == Method::optimal
-                                    ? " (the plan has no speed fit: method optimal)"
+                               (p.has_profile
+                                    ? " (the plan has no speed fit: method " + p.method + ")"
                                     : " (the plan has no speed profile)"));
 
   const Animation a = animation(p);

@@ -21,12 +21,12 @@ struct Selector {
   Vec2 offset = Vec2::Zero();  // ramp offsets so far, carried by every later point
   std::vector<TrajectoryPoint> out;
 
-  State plan(double t) const {
+  JointState plan(double t) const {
     // The last point is the motion's end, whatever the nanosecond rounding.
     return r.state(std::min(t, r.duration));
   }
 
-  TrajectoryPoint make(std::int64_t ns, const State& s, const Vec2& positions) const {
+  TrajectoryPoint make(std::int64_t ns, const JointState& s, const Vec2& positions) const {
     TrajectoryPoint p;
     p.nanoseconds = ns;
     p.t = static_cast<double>(ns) * 1e-9;
@@ -38,7 +38,7 @@ struct Selector {
   }
 
   TrajectoryPoint smooth_point(std::int64_t ns) const {
-    const State s = plan(static_cast<double>(ns) * 1e-9);
+    const JointState s = plan(static_cast<double>(ns) * 1e-9);
     return make(ns, s, s.phi + offset);
   }
 
@@ -46,7 +46,7 @@ struct Selector {
   // the position of the quintic whose acceleration is the ramp between the two
   // sides plus the least parabola that keeps the plan's velocity change.
   TrajectoryPoint ramp_point(std::int64_t ns, const TrajectoryPoint& left) {
-    const State s = plan(static_cast<double>(ns) * 1e-9);
+    const JointState s = plan(static_cast<double>(ns) * 1e-9);
     const double h = static_cast<double>(ns - left.nanoseconds) * 1e-9;
     const Vec2 alpha =
         6.0 * ((s.dphi - left.velocities) / h - 0.5 * (left.accelerations + s.ddphi));
@@ -63,7 +63,7 @@ struct Selector {
     for (int k = 1; k < n; ++k) {
       const double t = a.t + (b.t - a.t) * static_cast<double>(k) / n;
       const QuinticState q = quintic_at(a, b, t);
-      const State s = plan(t);
+      const JointState s = plan(t);
       for (int j = 0; j < 2; ++j) {
         if (std::abs(q.p[j] - (s.phi[j] + offset[j])) > o.position_tolerance) return false;
         const double vr = std::abs(q.v[j]) / lim.velocity[j];

@@ -1,6 +1,6 @@
 #include <twolink/io/method_comparison.hpp>
 
-#include <twolink/paper_example.hpp>
+#include <twolink/paper_arm.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -76,13 +76,15 @@ double path_h_lower_bound() {
 MethodMetrics measure(const Result& r) {
   const Problem& input = r.problem;
   MethodMetrics m;
-  if (const auto* d = r.paper())
-    m.method = std::string("paper (") + std::string(to_string(d->options.linear_scaling)) + ")";
-  else
-    m.method = "optimal";
+  const MethodEntry& entry = method_entry(r.method);
+  m.method = r.method.name();
+  // A method's linear scaling variant names its column (the paper's: tight or as printed).
+  const ReportValue options = entry.report_options(r.options);
+  for (const auto& [key, value] : std::get<ReportValue::Object>(options.value))
+    if (key == "linear_scaling") m.method += " (" + std::get<std::string>(value.value) + ")";
   m.duration = r.duration;
-  m.velocity_ratio = r.limits.velocity_ratio;
-  m.acceleration_ratio = r.limits.acceleration_ratio;
+  m.velocity_ratio = r.checks.velocity_ratio;
+  m.acceleration_ratio = r.checks.acceleration_ratio;
   m.max_torque = r.max_torque();
   const auto samples = sample(r, kDenseRate);
   if (r.knot_speed_error) {
@@ -91,20 +93,14 @@ MethodMetrics measure(const Result& r) {
     for (const auto& s : samples) worst = std::max(worst, std::abs(s.speed - *s.profile_speed));
     m.max_profile_deviation = worst;
   }
-  // The planned geometric path: the paper's initial spline (retiming moves the
-  // spline between knots), the optimal method's phi(s).
-  std::vector<Vec2> reference;
+  // The planned geometric path: the method's own before retiming (the paper's
+  // initial spline: retiming moves the spline between knots), else the motion's phi(s).
+  const MethodReport report = entry.report(r, kDenseRate);
+  const auto& path = report.planned_path[0].x().empty() ? r.motion.path : report.planned_path;
   const std::size_t points = kReferencePointsPerKnot * (input.knots.size() - 1) + 1;
-  if (const auto* d = r.paper()) {
-    const auto& t = d->initial.knot_times();
-    reference = tip_polyline(
-        input.arm, [&](double u) { return d->initial.position(u); }, t.front(), t.back(), points);
-  } else {
-    const auto* o = r.optimal();
-    reference = tip_polyline(
-        input.arm, [&](double s) { return Vec2(o->path[0](s), o->path[1](s)); }, 0.0,
-        o->knot_s.back(), points);
-  }
+  const std::vector<Vec2> reference = tip_polyline(
+      input.arm, [&](double s) { return Vec2(path[0](s), path[1](s)); }, path[0].x().front(),
+      path[0].x().back(), points);
   std::vector<Vec2> tips;
   tips.reserve(samples.size());
   for (const auto& s : samples) tips.push_back(s.tip);

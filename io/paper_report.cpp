@@ -161,7 +161,7 @@ PlotResult plot_paper_comparison(const fs::path& dir) {
   const PlanFolder p61 = read_plan_folder(dir / "paper-61");
   const PlanFolder p121 = read_plan_folder(dir / "paper-121");
   for (const PlanFolder* p : {&p61, &p121})
-    if (p->method != Method::paper || !p->has_speed_fit() || !p->error_norm)
+    if (p->method != Method::paper.name() || !p->has_speed_fit() || !p->error_norm)
       throw InputError("'" + p->dir.string() +
                        "': the paper example plans are of method paper, with a speed profile");
   const fs::path gnuplot = require_gnuplot();

@@ -6,7 +6,10 @@
 #include <twolink/types.hpp>
 
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 namespace twolink::io {
 
@@ -56,32 +59,57 @@ struct JsonFile {
 JsonFile read_json_file(const fs::path& file) { return {read_json(file), file.string()}; }
 
 /// The files without which a folder is not a plan folder at all.
-bool is_core(const pf::File& f) {
-  return f.name == pf::kSummary.name || f.name == pf::kTrajectory.name || f.name == pf::kKnots.name;
+bool is_core(std::string_view file) {
+  return file == pf::kSummary.name || file == pf::kTrajectory.name || file == pf::kKnots.name;
 }
 
 /// The files `twolink plot` added to the plan folder (figure data).
-bool is_figure_data(const pf::File& f) {
-  return f.name == pf::kPlan.name || f.name == pf::kInitialTrajectory.name ||
-         f.name == pf::kIterationKnots.name;
+bool is_figure_data(std::string_view file) {
+  return file == pf::kPlan.name || file == pf::kInitialTrajectory.name ||
+         file == pf::kIterationKnots.name;
 }
 
-void require_files(const fs::path& dir, Method method) {
+// The files summary.json lists; a folder written before it listed them holds
+// the common files and, of the paper's method, its three stage tables.
+std::vector<std::string> listed_files(const JsonFile& summary, const std::string& method) {
+  std::vector<std::string> files;
+  if (summary.has("/files")) {
+    const json& list = summary.at("/files");
+    if (!list.is_array()) throw InputError(summary.file + ": /files is not a list");
+    for (const auto& f : list) {
+      if (!f.is_string() || f.get<std::string>().find('/') != std::string::npos)
+        throw InputError(summary.file + ": /files holds " + f.dump() + ", not a file name");
+      files.push_back(f.get<std::string>());
+    }
+    return files;
+  }
+  for (const pf::File& f : pf::common_files()) files.emplace_back(f.name);
+  if (method == "paper")
+    for (const pf::File* f : {&pf::kIterations, &pf::kInitialTrajectory, &pf::kIterationKnots})
+      files.emplace_back(f->name);
+  return files;
+}
+
+void require_files(const fs::path& dir, const std::string& method,
+                   const std::vector<std::string>& files) {
   const std::string name = dir.string();
-  for (const pf::File& f : pf::files_of(method)) {
-    if (fs::is_regular_file(dir / f.name)) continue;
-    const std::string file(f.name);
-    if (is_core(f) || f.name == pf::kIterations.name)
+  for (const std::string& file : files) {
+    if (fs::is_regular_file(dir / file)) continue;
+    if (is_core(file) || file == pf::kIterations.name)
       throw InputError("'" + name + "' is not a plan folder (written by twolink plan): it has no " +
                        file);
-    if (is_figure_data(f))
+    if (is_figure_data(file))
       throw InputError("plan folder '" + name + "' has no " + file +
                        ": it was written by a twolink without figure data; run twolink plan "
                        "again to write it");
     throw InputError(fmt::format("plan folder '{}' (method {}) has no {}: run twolink plan again "
                                  "to write it",
-                                 name, to_string(method), file));
+                                 name, method, file));
   }
+}
+
+bool lists(const std::vector<std::string>& files, const pf::File& f) {
+  return std::find(files.begin(), files.end(), f.name) != files.end();
 }
 
 CsvColumns table(const fs::path& dir, const pf::File& f) {
@@ -90,9 +118,7 @@ CsvColumns table(const fs::path& dir, const pf::File& f) {
 
 }  // namespace
 
-std::string PlanFolder::final_name() const {
-  return method == Method::optimal ? "time-optimal" : "final";
-}
+std::string PlanFolder::final_name() const { return final_label; }
 
 PlanFolder read_plan_folder(const fs::path& dir) {
   const std::string name = dir.string();
@@ -103,15 +129,13 @@ PlanFolder read_plan_folder(const fs::path& dir) {
                      std::string(pf::kSummary.name));
   const JsonFile summary = read_json_file(dir / pf::kSummary.name);
   const std::string method_name = summary.string("/method");
-  const auto method = method_from_string(method_name);
-  if (!method)
-    throw InputError(summary.file + ": /method is '" + method_name +
-                     "', expected 'paper' or 'optimal'");
-  require_files(dir, *method);
+  if (method_name.empty()) throw InputError(summary.file + ": /method is empty");
+  const auto files = listed_files(summary, method_name);
+  require_files(dir, method_name, files);
 
   PlanFolder p;
   p.dir = dir;
-  p.method = *method;
+  p.method = method_name;
   p.twolink_version = summary.has("/twolink_version") && summary.at("/twolink_version").is_string()
                           ? summary.string("/twolink_version")
                           : "?";
@@ -119,15 +143,13 @@ PlanFolder read_plan_folder(const fs::path& dir) {
   if (plan.string("/method") != method_name)
     throw InputError(fmt::format("'{}': plan.json is of method {}, summary.json of method {}", name,
                                  plan.string("/method"), method_name));
+  if (plan.has("/final_label")) p.final_label = plan.string("/final_label");
   p.trajectory = table(dir, pf::kTrajectory);
   p.knots = table(dir, pf::kKnots);
-  if (p.method == Method::paper) {
-    p.initial = table(dir, pf::kInitialTrajectory);
-    p.iterations = table(dir, pf::kIterations);
-    p.iteration_knots = table(dir, pf::kIterationKnots);
-  } else {
-    p.waypoints = table(dir, pf::kWaypoints);
-  }
+  if (lists(files, pf::kInitialTrajectory)) p.initial = table(dir, pf::kInitialTrajectory);
+  if (lists(files, pf::kIterations)) p.iterations = table(dir, pf::kIterations);
+  if (lists(files, pf::kIterationKnots)) p.iteration_knots = table(dir, pf::kIterationKnots);
+  if (lists(files, pf::kWaypoints)) p.waypoints = table(dir, pf::kWaypoints);
 
   p.l1 = plan.number("/arm/l1");
   p.l2 = plan.number("/arm/l2");
@@ -142,7 +164,7 @@ PlanFolder read_plan_folder(const fs::path& dir) {
   if (summary.has("/limits/jerk") && !summary.is_null("/limits/jerk"))
     p.jerk_limit = summary.pair("/limits/jerk");
   if (!summary.is_null("/final/error_norm")) p.error_norm = summary.number("/final/error_norm");
-  if (p.method == Method::paper) {
+  if (p.initial) {
     p.initial_tf = plan.number("/initial/tf");
     p.initial_max_velocity = summary.pair("/initial/max_velocity");
   }
@@ -171,9 +193,10 @@ PlanFolder read_plan_folder(const fs::path& dir) {
   if (p.trajectory.rows() < 2) throw InputError("'" + name + "': trajectory.csv needs 2 samples");
   if (p.initial && p.initial->rows() < 2)
     throw InputError("'" + name + "': initial_trajectory.csv needs 2 samples");
-  if (p.method == Method::optimal && p.has_speed_fit())
-    throw InputError(summary.file + ": method optimal has no speed fit, but /speed_fit is set");
-  // A paper plan with a profile has a speed fit.
+  if (p.has_speed_fit() && (!p.iterations || !p.iteration_knots))
+    throw InputError(summary.file + ": /speed_fit is set, but the folder lists no speed-fit "
+                                    "iterations (iterations.csv, iteration_knots.csv)");
+  // A plan with a speed fit has its iterations.
   if (p.has_speed_fit() && (p.iterations->rows() == 0 || p.iteration_knots->rows() == 0))
     throw InputError("'" + name + "' has a speed fit but no speed-fit iterations");
   return p;

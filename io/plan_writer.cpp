@@ -5,6 +5,8 @@
 #include <twolink/io/joint_trajectory.hpp>
 #include <twolink/io/plan_folder.hpp>
 
+#include "report_json.hpp"
+
 #include <twolink/path.hpp>
 #include <twolink/version.hpp>
 
@@ -20,12 +22,6 @@ namespace pf = plan_folder;
 
 json pair(const Vec2& v) { return json::array({v[0], v[1]}); }
 
-json peaks(const TrajectoryPeaks& p) {
-  return {{"tf", p.tf},
-          {"max_velocity", pair(p.max_velocity)},
-          {"max_acceleration", pair(p.max_acceleration)}};
-}
-
 json limits_json(const JointLimits& limits) {
   json j = {{"velocity", pair(limits.velocity)}, {"acceleration", pair(limits.acceleration)}};
   j["torque"] = limits.torque ? pair(*limits.torque) : json(nullptr);
@@ -38,60 +34,6 @@ std::string field(const std::optional<double>& v) { return v ? fmt::format("{}",
 
 std::string header_line(const pf::File& file) { return std::string(file.header) + "\n"; }
 
-// The paper method's stages before the final motion.
-void add_paper_stages(json& s, const PaperDetails& d) {
-  s["initial"] = peaks(d.initial_peaks);
-  s["linear_scaling"] = {{"variant", std::string(to_string(d.linear.variant))},
-                         {"lambda1", d.linear.lambda1},
-                         {"lambda2", d.linear.lambda2},
-                         {"lambda3", d.linear.lambda3},
-                         {"lambda", d.linear.lambda},
-                         {"tf", d.scaled.duration()}};
-  if (d.speed_fit) {
-    json history = json::array();
-    for (const auto& it : d.speed_fit->history)
-      history.push_back({{"iteration", it.iteration},
-                         {"tf", it.tf},
-                         {"error_norm", it.error_norm},
-                         {"lambda_norm", it.lambda_norm}});
-    s["speed_fit"] = {{"history", history}, {"best_iteration", d.speed_fit->best_iteration}};
-  } else {
-    s["speed_fit"] = nullptr;
-  }
-}
-
-void add_optimal_stages(json& s, json& final_, const Result& r, const OptimalDetails& d) {
-  // The paper method's stages do not exist here.
-  s["initial"] = nullptr;
-  s["linear_scaling"] = nullptr;
-  s["speed_fit"] = nullptr;
-  final_["limit_ratio"] = d.limit_ratio;
-  if (r.problem.profile) {
-    final_["max_profile_excess"] = d.max_profile_excess;
-    json shortfalls = json::array();
-    for (const auto& f : d.profile_shortfalls)
-      shortfalls.push_back({{"s_from", f.s_from},
-                            {"s_to", f.s_to},
-                            {"t_from", f.t_from},
-                            {"t_to", f.t_to},
-                            {"knot_from", f.knot_from},
-                            {"knot_to", f.knot_to},
-                            {"max_deficit", f.max_deficit}});
-    final_["profile_shortfalls"] = shortfalls;
-  } else {
-    final_["max_profile_excess"] = nullptr;
-    final_["profile_shortfalls"] = nullptr;
-  }
-  s["optimal"] = {{"grid_points", d.law.s.size()},
-                  {"refinements", d.refinements},
-                  {"path_parameter", "tip chord length [m]"}};
-  if (d.jerk)
-    s["optimal"]["jerk"] = {{"jerk_free_tf", d.jerk->jerk_free_duration},
-                            {"iterations", d.jerk->iterations},
-                            {"converged", d.jerk->converged},
-                            {"solver_message", d.jerk->solver_message}};
-}
-
 // The task's geometry, tip-speed cap and position limits.
 void add_task_checks(json& s, json& final_, const Result& r) {
   const Problem& in = r.problem;
@@ -100,7 +42,8 @@ void add_task_checks(json& s, json& final_, const Result& r) {
   s["speed_limit"] = in.speed_limit ? json(*in.speed_limit) : json(nullptr);
   final_["max_path_deviation"] = r.max_path_deviation ? json(*r.max_path_deviation) : json(nullptr);
   final_["max_tip_speed"] = r.max_tip_speed();
-  final_["speed_limit_ok"] = r.limits.tip_speed_ok ? json(*r.limits.tip_speed_ok) : json(nullptr);
+  final_["speed_limit_ok"] =
+      r.checks.tip_speed_ratio ? json(r.checks.holds(LimitKind::speed_limit)) : json(nullptr);
   if (in.limits.position) {
     const auto& pos = *in.limits.position;
     s["limits"]["position"] = json::array({pair(pos[0]), pair(pos[1])});
@@ -110,7 +53,13 @@ void add_task_checks(json& s, json& final_, const Result& r) {
 }  // namespace
 
 std::string summary_json(const Result& r, const std::vector<Sample>& samples, double rate) {
+  return summary_json(r, method_entry(r.method).report(r, rate), samples, rate);
+}
+
+std::string summary_json(const Result& r, const MethodReport& report,
+                         const std::vector<Sample>& samples, double rate) {
   const Problem& in = r.problem;
+  const MethodEntry& entry = method_entry(r.method);
   json s;
   s["twolink_version"] = kVersion;
   s["method"] = std::string(to_string(r.method));
@@ -125,24 +74,22 @@ std::string summary_json(const Result& r, const std::vector<Sample>& samples, do
                  {"max_acceleration", pair(r.maxima.acceleration)},
                  {"max_torque", pair(r.max_torque())},
                  {"max_jerk", pair(r.max_jerk())},
-                 {"velocity_ratio", pair(r.limits.velocity_ratio)},
-                 {"acceleration_ratio", pair(r.limits.acceleration_ratio)},
-                 {"limits_ok", r.limits_ok()}};
+                 {"velocity_ratio", pair(r.checks.velocity_ratio)},
+                 {"acceleration_ratio", pair(r.checks.acceleration_ratio)},
+                 {"limits_ok", r.checks.all_hold()}};
   final_["error_norm"] = r.knot_speed_error ? json(r.knot_speed_error->error_norm) : json(nullptr);
-  if (r.limits.torque_ok) {
-    final_["torque_ratio"] = pair(*r.limits.torque_ratio);
-    final_["torque_limits_ok"] = *r.limits.torque_ok;
+  if (r.checks.torque_ratio) {
+    final_["torque_ratio"] = pair(*r.checks.torque_ratio);
+    final_["torque_limits_ok"] = r.checks.holds(LimitKind::torque);
   }
-  if (r.limits.jerk_ok) {
-    final_["jerk_ratio"] = pair(*r.limits.jerk_ratio);
-    final_["jerk_limits_ok"] = *r.limits.jerk_ok;
+  if (r.checks.jerk_ratio) {
+    final_["jerk_ratio"] = pair(*r.checks.jerk_ratio);
+    final_["jerk_limits_ok"] = r.checks.holds(LimitKind::jerk);
   }
-  if (const auto* d = r.paper()) {
-    add_paper_stages(s, *d);
-    final_["limit_rescale"] = d->limit_rescale;
-  } else {
-    add_optimal_stages(s, final_, r, *r.optimal());
-  }
+  s["options"] = detail::to_json(entry.report_options(r.options));
+  s["files"] = plan_file_names(report);
+  detail::merge(s, report.summary);
+  detail::merge(final_, report.final);
   add_task_checks(s, final_, r);
   s["final"] = final_;
   s["output"] = {{"rate", rate}, {"samples", samples.size()}};
@@ -166,12 +113,10 @@ std::string knots_csv(const Result& r) {
   for (std::size_t i = 0; i < r.knot_times.size(); ++i) {
     const double t = r.knot_times[i];
     const Vec2& phi = r.knot_angles[i];
-    Vec2 dphi;
-    if (const auto* d = r.paper()) {  // the spline's own knot slopes, exact
-      dphi = {d->final.joint(0).knot_slopes()[i], d->final.joint(1).knot_slopes()[i]};
-    } else {
-      dphi = r.state(t).dphi;
-    }
+    // The path's own knot slopes (exact) times the law's speed there.
+    const double sdot = r.motion.law.at(t).sdot;
+    const Vec2 dphi(r.motion.path[0].knot_slopes()[i] * sdot,
+                    r.motion.path[1].knot_slopes()[i] * sdot);
     const double speed = tip_velocity(r.problem.arm, phi, dphi).norm();
     const Vec2& knot = r.problem.knots[i];
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", i + 1, t, knot[0], knot[1], phi[0],
@@ -182,25 +127,40 @@ std::string knots_csv(const Result& r) {
   return csv;
 }
 
-std::string iterations_csv(const PaperDetails& d) {
-  std::string csv = header_line(pf::kIterations);
-  if (d.speed_fit)
-    for (const auto& it : d.speed_fit->history)
-      csv += fmt::format("{},{},{},{}\n", it.iteration, it.tf, it.error_norm, it.lambda_norm);
+}  // namespace
+
+std::string table_csv(const ReportTable& table) {
+  std::string csv = table.header + "\n";
+  for (const auto& row : table.rows) {
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      if (k > 0) csv += ',';
+      csv += fmt::format("{}", row[k]);
+    }
+    csv += "\n";
+  }
   return csv;
 }
 
-}  // namespace
+std::vector<std::string> plan_file_names(const MethodReport& report) {
+  std::vector<std::string> names;
+  for (const auto* f : {&pf::kSummary, &pf::kPlan, &pf::kTrajectory, &pf::kKnots})
+    names.emplace_back(f->name);
+  for (const auto& table : report.tables) names.push_back(table.file);
+  names.emplace_back(pf::kWaypoints.name);
+  return names;
+}
 
-void write_plan_files(const std::filesystem::path& dir, const Result& r,
-                      const std::vector<Sample>& samples, double rate) {
-  write_text(dir / pf::kSummary.name, summary_json(r, samples, rate));
+std::vector<std::string> write_plan_files(const std::filesystem::path& dir, const Result& r,
+                                          const std::vector<Sample>& samples, double rate) {
+  const MethodReport report = method_entry(r.method).report(r, rate);
+  write_text(dir / pf::kSummary.name, summary_json(r, report, samples, rate));
   write_text(dir / pf::kTrajectory.name, trajectory_csv(samples));
   write_text(dir / pf::kKnots.name, knots_csv(r));
-  if (const auto* d = r.paper()) write_text(dir / pf::kIterations.name, iterations_csv(*d));
+  for (const auto& table : report.tables) write_text(dir / table.file, table_csv(table));
   write_text(dir / pf::kWaypoints.name, waypoints_csv(joint_trajectory_points(r)));
-  write_figure_data(dir, r, rate);
+  write_text(dir / pf::kPlan.name, plan_json(r, report, rate));
   write_text(dir / pf::kMarker, std::string("twolink ") + kVersion + "\n");
+  return plan_file_names(report);
 }
 
 }  // namespace twolink::io

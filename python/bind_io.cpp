@@ -132,7 +132,7 @@ void bind_planning(py::module_& m) {
           for (int k = 0; k <= samples; ++k) {
             const double t = pts[i - 1].t + (pts[i].t - pts[i - 1].t) * k / samples;
             const auto q = io::quintic_at(pts[i - 1], pts[i], t);
-            const State s = p.r.state(std::min(t, p.r.duration));
+            const JointState s = p.r.state(std::min(t, p.r.duration));
             dev = std::max(dev, (q.p - s.phi).cwiseAbs().maxCoeff());
             vr = vr.cwiseMax(q.v.cwiseAbs().cwiseQuotient(lim.velocity));
             ar = ar.cwiseMax(q.a.cwiseAbs().cwiseQuotient(lim.acceleration));

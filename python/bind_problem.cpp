@@ -9,10 +9,27 @@ void bind_problem(py::module_& m) {
                    "Which inverse-kinematics branch: positive (phi2 in [0, pi]) or negative.")
       .value("positive", Elbow::positive)
       .value("negative", Elbow::negative);
-  py::enum_<Method>(m, "Method",
-                    "The planner: paper (two-phase time scaling) or optimal (TOPP-RA).")
-      .value("paper", Method::paper)
-      .value("optimal", Method::optimal);
+  py::class_<Method>(m, "Method",
+                     "A planning method by its registered name: Method.paper (two-phase time "
+                     "scaling), Method.optimal (TOPP-RA), or Method('name') of one registered "
+                     "later.")
+      .def(py::init<std::string>(), arg("name"))
+      .def_readonly_static("paper", &Method::paper)
+      .def_readonly_static("optimal", &Method::optimal)
+      .def_property_readonly("name", &Method::name)
+      .def("__eq__", [](const Method& a, const Method& b) { return a == b; })
+      .def("__hash__", [](const Method& a) { return py::hash(py::str(a.name())); })
+      .def("__repr__", [](const Method& a) { return "Method." + a.name(); })
+      .def("__str__", [](const Method& a) { return a.name(); });
+  py::implicitly_convertible<std::string, Method>();
+  m.def(
+      "methods",
+      [] {
+        std::vector<std::string> names;
+        for (const auto& method : registered_methods()) names.push_back(method.name());
+        return names;
+      },
+      "The names of every registered method.");
   py::enum_<LinearScalingVariant>(m, "LinearScalingVariant",
                                   "tight: lambda2 = sqrt(max|phi''|/AL); paper: eq. 13 as printed.")
       .value("paper", LinearScalingVariant::paper)

@@ -103,6 +103,50 @@ py::dict points_dict(const std::vector<io::TrajectoryPoint>& pts) {
   return d;
 }
 
+// A method's report data as Python objects.
+py::object to_python(const ReportValue& v) {
+  struct Visit {
+    py::object operator()(std::monostate) const { return py::none(); }
+    py::object operator()(bool b) const { return py::bool_(b); }
+    py::object operator()(std::int64_t i) const { return py::int_(i); }
+    py::object operator()(double d) const { return py::float_(d); }
+    py::object operator()(const std::string& s) const { return py::str(s); }
+    py::object operator()(const ReportValue::Array& a) const {
+      py::list out;
+      for (const auto& e : a) out.append(to_python(e));
+      return std::move(out);
+    }
+    py::object operator()(const ReportValue::Object& o) const {
+      py::dict out;
+      for (const auto& [key, value] : o) out[py::str(key)] = to_python(value);
+      return std::move(out);
+    }
+  };
+  return std::visit(Visit{}, v.value);
+}
+
+py::dict report_dict(const Result& r, double rate) {
+  const MethodReport report = method_entry(r.method).report(r, rate);
+  py::dict out;
+  out["summary"] = to_python(ReportValue(report.summary));
+  out["final"] = to_python(ReportValue(report.final));
+  out["figures"] = to_python(ReportValue(report.figures));
+  py::list lines;
+  for (const auto& l : report.lines) lines.append(l);
+  out["lines"] = lines;
+  py::dict tables;
+  for (const auto& t : report.tables) {
+    Eigen::MatrixXd rows(static_cast<Eigen::Index>(t.rows.size()),
+                         t.rows.empty() ? 0 : static_cast<Eigen::Index>(t.rows[0].size()));
+    for (std::size_t i = 0; i < t.rows.size(); ++i)
+      for (std::size_t k = 0; k < t.rows[i].size(); ++k)
+        rows(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = t.rows[i][k];
+    tables[py::str(t.file)] = py::dict(py::arg("header") = t.header, py::arg("rows") = rows);
+  }
+  out["tables"] = tables;
+  return out;
+}
+
 }  // namespace
 
 void bind_result(py::module_& m) {
@@ -111,7 +155,7 @@ void bind_result(py::module_& m) {
   // --- Result -------------------------------------------------------------------
   py::class_<PyResult>(m, "Result",
                        "A plan, whatever the method: duration, knot times, the state at any time, "
-                       "maxima, limit checks, status, the method's details; the configuration's "
+                       "maxima, limit checks, status, the method's report; the configuration's "
                        "output rate and joint names.")
       .def_property_readonly(
           "method", [](const PyResult& p) { return p.r.method; }, "The Method that planned it")
@@ -130,33 +174,26 @@ void bind_result(py::module_& m) {
       .def_property_readonly(
           "maxima", [](const PyResult& p) { return p.r.maxima; }, "Maxima")
       .def_property_readonly(
-          "limits", [](const PyResult& p) { return p.r.limits; }, "LimitChecks")
-      .def_property_readonly(
-          "limits_ok", [](const PyResult& p) { return p.r.limits_ok(); }, "Every limit holds")
+          "checks", [](const PyResult& p) { return p.r.checks; },
+          "LimitChecks: the maxima against the limits (the verdict is status)")
       .def_property_readonly(
           "knot_speed_error", [](const PyResult& p) { return p.r.knot_speed_error; },
           "KnotSpeedError, or None without a profile")
       .def_property_readonly(
-          "paper",
-          [](const PyResult& p) -> std::optional<PaperDetails> {
-            if (const auto* d = p.r.paper()) return *d;
-            return std::nullopt;
-          },
-          "PaperDetails, or None for the optimal method")
-      .def_property_readonly(
-          "optimal",
-          [](const PyResult& p) -> std::optional<OptimalDetails> {
-            if (const auto* d = p.r.optimal()) return *d;
-            return std::nullopt;
-          },
-          "OptimalDetails, or None for the paper's method")
+          "law", [](const PyResult& p) { return p.r.motion.law; },
+          "TimeLaw: the motion's s(t), whatever the method (the paper's: s = t)")
+      .def(
+          "report", [](const PyResult& p) { return report_dict(p.r, p.rate); },
+          "The method's own report as a dict: 'summary', 'final' and 'figures' (what "
+          "summary.json and plan.json add), 'lines' (the CLI report's), 'tables' (file: "
+          "{'header', 'rows'})")
       .def_readwrite("rate", &PyResult::rate,
                      "[Hz] the configuration's output.rate (default of sample and summary)")
       .def_readwrite("joint_names", &PyResult::joints,
                      "The configuration's joint names (ROS output)")
       .def(
           "state", [](const PyResult& p, double t) { return p.r.state(t); }, arg("t"),
-          "The State at time t [s] (rest at the end positions outside [0, duration]).")
+          "The JointState at time t [s] (rest at the end positions outside [0, duration]).")
       .def(
           "state",
           [](const PyResult& p, const Array& times) {
@@ -166,7 +203,7 @@ void bind_result(py::module_& m) {
                 ddphi({n, py::ssize_t{2}}), dddphi({n, py::ssize_t{2}});
             auto a = phi.mutable_unchecked<2>(), b = dphi.mutable_unchecked<2>(),
                  c = ddphi.mutable_unchecked<2>(), d = dddphi.mutable_unchecked<2>();
-            State s;
+            JointState s;
             for (py::ssize_t i = 0; i < n; ++i) {
               p.r.at_time(t(i), s);
               for (py::ssize_t j = 0; j < 2; ++j) {

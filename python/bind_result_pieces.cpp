@@ -1,4 +1,4 @@
-// Status and the result pieces (checks, the speed fit, the methods' details);
+// Status and the result pieces (checks, maxima, the speed fit, the time law);
 // Result itself: bind_result.cpp.
 #include "bindings.hpp"
 
@@ -17,25 +17,37 @@ void bind_result_pieces(py::module_& m) {
                ")";
       });
 
-  py::class_<State>(m, "State", "Joint state at one time.")
-      .def_readonly("phi", &State::phi, "[rad]")
-      .def_readonly("dphi", &State::dphi, "[rad/s]")
-      .def_readonly("ddphi", &State::ddphi, "[rad/s^2]")
-      .def_readonly("dddphi", &State::dddphi, "[rad/s^3] (the value just after a jump)");
+  py::class_<JointState>(m, "JointState", "Joint state at one time.")
+      .def_readonly("phi", &JointState::phi, "[rad]")
+      .def_readonly("dphi", &JointState::dphi, "[rad/s]")
+      .def_readonly("ddphi", &JointState::ddphi, "[rad/s^2]")
+      .def_readonly("dddphi", &JointState::dddphi, "[rad/s^3] (the value just after a jump)");
   py::class_<Maxima>(m, "Maxima", "Largest absolute values over the continuous motion.")
       .def_readonly("velocity", &Maxima::velocity, "[rad/s]")
-      .def_readonly("acceleration", &Maxima::acceleration, "[rad/s^2]");
+      .def_readonly("acceleration", &Maxima::acceleration, "[rad/s^2]")
+      .def_readonly("torque", &Maxima::torque, "[N m], or None (without torque limits)")
+      .def_readonly("jerk", &Maxima::jerk, "[rad/s^3], or None (without jerk limits)");
+  py::enum_<LimitKind>(m, "LimitKind", "Every kind of limit a problem can set.")
+      .value("velocity", LimitKind::velocity)
+      .value("acceleration", LimitKind::acceleration)
+      .value("jerk", LimitKind::jerk)
+      .value("torque", LimitKind::torque)
+      .value("position", LimitKind::position)
+      .value("speed_limit", LimitKind::speed_limit)
+      .value("speed_profile", LimitKind::speed_profile);
   py::class_<LimitChecks>(m, "LimitChecks",
-                          "Which limits the motion holds (relative tolerance 1e-9).")
+                          "The maxima against the limits, as ratios (max / limit per joint); a "
+                          "limit holds while its ratio is at most 1 + tolerance.")
+      .def_readonly("tolerance", &LimitChecks::tolerance, "Relative slack of the method's checks")
       .def_readonly("velocity_ratio", &LimitChecks::velocity_ratio, "max|phi'| / VL")
       .def_readonly("acceleration_ratio", &LimitChecks::acceleration_ratio, "max|phi''| / AL")
       .def_readonly("torque_ratio", &LimitChecks::torque_ratio, "max|tau| / TL, or None")
-      .def_readonly("velocity_ok", &LimitChecks::velocity_ok,
-                    "Every joint within its velocity limit")
-      .def_readonly("acceleration_ok", &LimitChecks::acceleration_ok,
-                    "Every joint within its acceleration limit")
-      .def_readonly("torque_ok", &LimitChecks::torque_ok, "None without torque limits")
-      .def("all_ok", &LimitChecks::all_ok, "Every checked limit holds");
+      .def_readonly("jerk_ratio", &LimitChecks::jerk_ratio, "max|jerk| / JL, or None")
+      .def_readonly("tip_speed_ratio", &LimitChecks::tip_speed_ratio,
+                    "max tip speed / speed_limit, or None")
+      .def("holds", &LimitChecks::holds, arg("kind"),
+           "Whether the limit of this LimitKind holds (True for a kind not checked)")
+      .def("all_hold", &LimitChecks::all_hold, "Every checked limit holds");
   py::class_<KnotSpeedError>(m, "KnotSpeedError", "Tip speed against the profile at the knots.")
       .def_property_readonly(
           "speed", [](const KnotSpeedError& e) { return vec(e.speed); }, "vb_i [m/s]")
@@ -104,41 +116,10 @@ void bind_result_pieces(py::module_& m) {
           },
           arg("iteration"), "Knot tip speeds of an iteration [m/s]");
 
-  py::class_<LinearScaling>(m, "LinearScaling", "Linear time scaling factors.")
-      .def_readonly("variant", &LinearScaling::variant, "LinearScalingVariant")
-      .def_readonly("lambda1", &LinearScaling::lambda1, "Velocity factor")
-      .def_readonly("lambda2", &LinearScaling::lambda2, "Acceleration factor")
-      .def_readonly("lambda_", &LinearScaling::lambda, "The applied factor");
-  py::class_<TrajectoryPeaks>(m, "TrajectoryPeaks", "Peak joint rates of one stage's trajectory.")
-      .def_readonly("tf", &TrajectoryPeaks::tf, "[s]")
-      .def_readonly("max_velocity", &TrajectoryPeaks::max_velocity, "[rad/s]")
-      .def_readonly("max_acceleration", &TrajectoryPeaks::max_acceleration, "[rad/s^2]");
-  py::class_<PaperDetails>(m, "PaperDetails", "Every intermediate result of the paper's method.")
-      .def_readonly("options", &PaperDetails::options, "The PaperOptions used")
-      .def_readonly("initial_tf", &PaperDetails::initial_tf, "[s]")
-      .def_readonly("initial_peaks", &PaperDetails::initial_peaks,
-                    "Peaks of the evenly timed splines")
-      .def_readonly("linear", &PaperDetails::linear, "LinearScaling")
-      .def_readonly("speed_fit", &PaperDetails::speed_fit, "SpeedFitResult or None (no profile)")
-      .def_readonly("fitted_peaks", &PaperDetails::fitted_peaks, "Peaks of the selected iteration")
-      .def_readonly("limit_rescale", &PaperDetails::limit_rescale, "Final rescale factor (1: none)")
-      .def_readonly("final_peaks", &PaperDetails::final_peaks, "Peaks of the final motion")
+  py::class_<TimeLaw>(m, "TimeLaw",
+                      "The motion's time law s(t) on its grid (sddot, sdddot per stage).")
       .def_property_readonly(
-          "initial_knot_times", [](const PaperDetails& d) { return vec(d.initial.knot_times()); },
-          "[s]")
-      .def_property_readonly(
-          "scaled_knot_times", [](const PaperDetails& d) { return vec(d.scaled.knot_times()); },
-          "[s]")
-      .def_property_readonly(
-          "fitted_knot_times", [](const PaperDetails& d) { return vec(d.fitted.knot_times()); },
-          "[s]")
-      .def_property_readonly(
-          "final_knot_times", [](const PaperDetails& d) { return vec(d.final.knot_times()); },
-          "[s]");
-
-  py::class_<TimeLaw>(m, "TimeLaw", "The optimal time law on its grid (sddot, sdddot per stage).")
-      .def_property_readonly(
-          "s", [](const TimeLaw& l) { return vec(l.s); }, "[m] grid")
+          "s", [](const TimeLaw& l) { return vec(l.s); }, "path parameter at each grid point")
       .def_property_readonly(
           "t", [](const TimeLaw& l) { return vec(l.t); }, "[s] at each grid point")
       .def_property_readonly(
@@ -147,34 +128,6 @@ void bind_result_pieces(py::module_& m) {
           "sddot", [](const TimeLaw& l) { return vec(l.sddot); }, "[m/s^2] per stage")
       .def_property_readonly(
           "sdddot", [](const TimeLaw& l) { return vec(l.sdddot); }, "[m/s^3] per stage");
-  py::class_<ProfileShortfall>(m, "ProfileShortfall",
-                               "A stretch where the limits keep the tip below the profile.")
-      .def_readonly("s_from", &ProfileShortfall::s_from, "[m] path parameter")
-      .def_readonly("s_to", &ProfileShortfall::s_to, "[m] path parameter")
-      .def_readonly("t_from", &ProfileShortfall::t_from, "[s]")
-      .def_readonly("t_to", &ProfileShortfall::t_to, "[s]")
-      .def_readonly("knot_from", &ProfileShortfall::knot_from, "1-based knot before the stretch")
-      .def_readonly("knot_to", &ProfileShortfall::knot_to, "1-based knot after the stretch")
-      .def_readonly("max_deficit", &ProfileShortfall::max_deficit, "[m/s]");
-  py::class_<OptimalDetails>(m, "OptimalDetails", "What the optimal method computed.")
-      .def_readonly("options", &OptimalDetails::options, "The OptimalOptions used")
-      .def_property_readonly(
-          "knot_s", [](const OptimalDetails& d) { return vec(d.knot_s); },
-          "[m] path parameter of each knot")
-      .def_readonly("knot_grid", &OptimalDetails::knot_grid, "Grid index of each knot")
-      .def_readonly("law", &OptimalDetails::law, "TimeLaw")
-      .def_property_readonly(
-          "arc_length", [](const OptimalDetails& d) { return vec(d.arc_length); },
-          "[m] at the grid points")
-      .def_property_readonly(
-          "path_speed", [](const OptimalDetails& d) { return vec(d.path_speed); },
-          "|J phi_s| at the grid points")
-      .def_readonly("limit_ratio", &OptimalDetails::limit_ratio,
-                    "Largest max/limit (<= 1: all hold)")
-      .def_readonly("refinements", &OptimalDetails::refinements, "Tightening rounds used")
-      .def_readonly("max_profile_excess", &OptimalDetails::max_profile_excess, "[m/s]")
-      .def_readonly("profile_shortfalls", &OptimalDetails::profile_shortfalls,
-                    "List of ProfileShortfall (with a profile)");
 }
 
 }  // namespace twolink::python

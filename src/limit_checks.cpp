@@ -4,29 +4,18 @@
 
 namespace twolink::detail {
 
-LimitChecks check_limits(const Maxima& maxima, const std::optional<Vec2>& max_torque,
-                         const std::optional<Vec2>& max_jerk, const JointLimits& limits,
-                         double tolerance) {
+LimitChecks check_limits(const Maxima& maxima, const JointLimits& limits, double tolerance) {
   LimitChecks c;
+  c.tolerance = tolerance;
   c.velocity_ratio = maxima.velocity.cwiseQuotient(limits.velocity);
   c.acceleration_ratio = maxima.acceleration.cwiseQuotient(limits.acceleration);
-  const double bound = 1.0 + tolerance;
-  c.velocity_ok = (c.velocity_ratio.array() <= bound).all();
-  c.acceleration_ok = (c.acceleration_ratio.array() <= bound).all();
-  if (limits.torque && max_torque) {
-    c.torque_ratio = max_torque->cwiseQuotient(*limits.torque);
-    c.torque_ok = (c.torque_ratio->array() <= bound).all();
-  }
-  if (limits.jerk && max_jerk) {
-    c.jerk_ratio = max_jerk->cwiseQuotient(*limits.jerk);
-    c.jerk_ok = (c.jerk_ratio->array() <= bound).all();
-  }
+  if (limits.torque && maxima.torque) c.torque_ratio = maxima.torque->cwiseQuotient(*limits.torque);
+  if (limits.jerk && maxima.jerk) c.jerk_ratio = maxima.jerk->cwiseQuotient(*limits.jerk);
   return c;
 }
 
 std::string exceeded_limits(const LimitChecks& checks, const Maxima& maxima,
-                            const std::optional<Vec2>& max_torque,
-                            const std::optional<Vec2>& max_jerk, const JointLimits& limits) {
+                            const JointLimits& limits) {
   std::string out;
   const auto add = [&](const char* what, const Vec2& ratio, const Vec2& peak, const Vec2& limit,
                        const char* unit, bool ok) {
@@ -39,36 +28,33 @@ std::string exceeded_limits(const LimitChecks& checks, const Maxima& maxima,
     }
   };
   add("velocity", checks.velocity_ratio, maxima.velocity, limits.velocity, "rad/s",
-      checks.velocity_ok);
+      checks.holds(LimitKind::velocity));
   add("acceleration", checks.acceleration_ratio, maxima.acceleration, limits.acceleration,
-      "rad/s^2", checks.acceleration_ok);
+      "rad/s^2", checks.holds(LimitKind::acceleration));
   if (checks.torque_ratio)
-    add("torque", *checks.torque_ratio, *max_torque, *limits.torque, "N m",
-        checks.torque_ok.value_or(true));
+    add("torque", *checks.torque_ratio, *maxima.torque, *limits.torque, "N m",
+        checks.holds(LimitKind::torque));
   if (checks.jerk_ratio)
-    add("jerk", *checks.jerk_ratio, *max_jerk, *limits.jerk, "rad/s^3",
-        checks.jerk_ok.value_or(true));
+    add("jerk", *checks.jerk_ratio, *maxima.jerk, *limits.jerk, "rad/s^3",
+        checks.holds(LimitKind::jerk));
   return out;
 }
 
 void finish_limit_checks(Result& result, double tolerance) {
   const JointLimits& limits = result.problem.limits;
-  if (limits.torque) result.stored_max_torque = result.max_torque();
-  if (limits.jerk) result.stored_max_jerk = result.max_jerk();
-  result.limits = check_limits(result.maxima, result.stored_max_torque, result.stored_max_jerk,
-                               limits, tolerance);
-  std::string exceeded = exceeded_limits(result.limits, result.maxima, result.stored_max_torque,
-                                         result.stored_max_jerk, limits);
+  if (limits.torque) result.maxima.torque = result.max_torque();
+  if (limits.jerk) result.maxima.jerk = result.max_jerk();
+  result.checks = check_limits(result.maxima, limits, tolerance);
+  std::string exceeded = exceeded_limits(result.checks, result.maxima, limits);
   if (const auto& cap = result.problem.speed_limit) {
     const double speed = result.max_tip_speed();
-    result.limits.tip_speed_ratio = speed / *cap;
-    result.limits.tip_speed_ok = *result.limits.tip_speed_ratio <= 1.0 + tolerance;
-    if (!*result.limits.tip_speed_ok)
+    result.checks.tip_speed_ratio = speed / *cap;
+    if (!result.checks.holds(LimitKind::speed_limit))
       exceeded += std::string(exceeded.empty() ? "" : "; ") + "tip speed " + num(speed) +
-                  " m/s is " + num(100.0 * *result.limits.tip_speed_ratio) + " % of speed_limit " +
+                  " m/s is " + num(100.0 * *result.checks.tip_speed_ratio) + " % of speed_limit " +
                   num(*cap) + " m/s";
   }
-  if (result.limits.all_ok()) {
+  if (result.checks.all_hold()) {
     result.status = {};
   } else {
     result.status = {StatusCode::limits_exceeded, "limits exceeded: " + exceeded};

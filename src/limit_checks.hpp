@@ -10,21 +10,18 @@
 
 namespace twolink::detail {
 
-/// Ratios and verdicts; a limit holds within `tolerance` (relative). Torque and
-/// jerk are checked where both the limit and the maximum are given.
-LimitChecks check_limits(const Maxima& maxima, const std::optional<Vec2>& max_torque,
-                         const std::optional<Vec2>& max_jerk, const JointLimits& limits,
-                         double tolerance);
+/// The ratios; a limit holds within `tolerance` (relative). Torque and jerk are
+/// checked where both the limit and the maximum are given.
+LimitChecks check_limits(const Maxima& maxima, const JointLimits& limits, double tolerance);
 
 /// "joint 1 acceleration 0.8 rad/s^2 is 200 % of its limit 0.4 rad/s^2; ..." for
 /// every limit that does not hold; empty when all do.
 std::string exceeded_limits(const LimitChecks& checks, const Maxima& maxima,
-                            const std::optional<Vec2>& max_torque,
-                            const std::optional<Vec2>& max_jerk, const JointLimits& limits);
+                            const JointLimits& limits);
 
-/// Sets result.stored_max_torque / stored_max_jerk (with those limits; a method
-/// may have stored a tighter bound already), result.limits and result.status
-/// (ok or limits_exceeded) from the maxima.
+/// Sets result.maxima.torque / jerk (with those limits; a method may have set a
+/// tighter bound already), result.checks and result.status (ok or
+/// limits_exceeded) from the maxima.
 void finish_limit_checks(Result& result, double tolerance);
 
 }  // namespace twolink::detail

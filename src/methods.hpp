@@ -1,7 +1,9 @@
-// The methods behind Planner::plan, each filling a Result from a validated
-// Problem with its own options and the planner's workspace.
+// The built-in methods behind the method table (method.hpp): each one's
+// workspace, plan entry and table entry. A method fills a Result from a
+// validated Problem with its own options.
 #pragma once
 
+#include <twolink/method.hpp>
 #include <twolink/options.hpp>
 #include <twolink/problem.hpp>
 #include <twolink/result.hpp>
@@ -11,18 +13,25 @@
 
 namespace twolink::detail {
 
-struct PlannerWorkspace {
+struct PaperWorkspace : MethodWorkspace {
   TrajectoryWorkspace trajectory;
+};
+
+struct OptimalMethodWorkspace : MethodWorkspace {
   OptimalWorkspace optimal;
 };
 
 /// The paper's method. Throws InputError on invalid input.
-void plan_paper(const Problem& problem, const PaperOptions& options, PlannerWorkspace& ws,
+void plan_paper(const Problem& problem, const PaperOptions& options, PaperWorkspace& ws,
                 Result& result);
 
 /// The time-optimal method. Throws InputError on invalid input; limits that
 /// admit no motion are StatusCode::infeasible.
-void plan_optimal(const Problem& problem, const OptimalOptions& options, PlannerWorkspace& ws,
+void plan_optimal(const Problem& problem, const OptimalOptions& options, OptimalMethodWorkspace& ws,
                   Result& result);
+
+/// The table entries of the built-in methods (src/paper/entry.cpp, src/optimal/entry.cpp).
+MethodEntry paper_method_entry();
+MethodEntry optimal_method_entry();
 
 }  // namespace twolink::detail

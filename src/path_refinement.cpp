@@ -91,17 +91,11 @@ Problem with_knot_profile(const Problem& problem) {
 }
 
 Vec2 interval_tip(const Result& result, std::size_t interval, double r) {
-  const ArmParams& arm = result.problem.arm;
-  if (const auto* d = result.paper()) {
-    const auto& t = d->final.knot_times();
-    const double x = t[interval] + r * (t[interval + 1] - t[interval]);
-    return forward_kinematics(arm,
-                              cubic_point({d->final.joint(0), d->final.joint(1)}, interval, x));
-  }
-  const auto* d = result.optimal();
-  const auto& s = d->knot_s;
+  // The motion's path has its breakpoints at the knots, whatever the method.
+  const auto& path = result.motion.path;
+  const auto& s = path[0].x();
   const double x = s[interval] + r * (s[interval + 1] - s[interval]);
-  return forward_kinematics(arm, cubic_point(d->path, interval, x));
+  return forward_kinematics(result.problem.arm, cubic_point(path, interval, x));
 }
 
 double interval_deviation(const Result& result, const GeometricPath& geometry,

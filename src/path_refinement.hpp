@@ -23,8 +23,7 @@ using PlanMethod = std::function<void(const Problem&, Result&)>;
 /// fall on one knot.
 Problem with_knot_profile(const Problem& problem);
 
-/// The tip at fraction r in [0, 1] of knot interval i of the path the result's
-/// method executes (paper: its final splines in time; optimal: phi(s)).
+/// The tip at fraction r in [0, 1] of knot interval i of the result's motion.
 Vec2 interval_tip(const Result& result, std::size_t interval, double r);
 
 /// max over the continuous tip path of knot interval i of its distance to the

@@ -44,18 +44,27 @@ double bracket_max(F&& f, double a, double b, int bits = kFullPeakBits) {
   return bracket_peak(f, a, b, bits).value;
 }
 
-// Refines every sampled local peak of f: value[k] = f(t[k]) at increasing t.
-// A sample no lower than its neighbours (an end counts when its one neighbour is
-// lower: a peak just inside the interval shows only as a larger end sample) is
-// searched between those neighbours. Returns the largest value found, samples
-// included.
+// Whether sample k of n (value(i) gives sample i) is a sampled local peak: no
+// lower than its neighbours, an end counting when its one neighbour is lower (a
+// peak just inside the interval shows only as a larger end sample). The rule of
+// every peak search here.
+template <class V>
+bool is_sampled_peak(const V& value, std::size_t k, std::size_t n) {
+  const double v = value(k);
+  return !((k > 0 && v < value(k - 1)) || (k + 1 < n && v < value(k + 1)));
+}
+
+// Refines every sampled local peak of f (is_sampled_peak): value[k] = f(t[k]) at
+// increasing t, each peak searched between its neighbours. Returns the largest
+// value found, samples included.
 template <class F>
 double refine_sampled_peaks(F&& f, std::span<const double> t, std::span<const double> value) {
   const std::size_t n = t.size();
   double peak = 0.0;
   for (std::size_t k = 0; k < n; ++k) peak = std::max(peak, value[k]);
+  const auto at = [&](std::size_t i) { return value[i]; };
   for (std::size_t k = 0; k < n; ++k) {
-    if ((k > 0 && value[k] < value[k - 1]) || (k + 1 < n && value[k] < value[k + 1])) continue;
+    if (!is_sampled_peak(at, k, n)) continue;
     peak = std::max(peak, bracket_max(f, t[k > 0 ? k - 1 : 0], t[k + 1 < n ? k + 1 : n - 1]));
   }
   return peak;

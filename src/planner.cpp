@@ -1,121 +1,35 @@
-#include <twolink/paper_example.hpp>
-#include <twolink/path.hpp>
 #include <twolink/planner.hpp>
 
-#include "check.hpp"
 #include "methods.hpp"
 #include "path_refinement.hpp"
 #include "position_limits.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <map>
 #include <optional>
+#include <string>
 #include <utility>
 
 namespace twolink {
 
-std::string_view to_string(Method method) {
-  switch (method) {
-    case Method::paper: return "paper";
-    case Method::optimal: return "optimal";
+namespace detail {
+
+// Each method's workspace, made the first time the method plans.
+struct PlannerWorkspace {
+  std::map<std::string, std::unique_ptr<MethodWorkspace>, std::less<>> methods;
+
+  MethodWorkspace* of(const MethodEntry& entry) {
+    auto it = methods.find(entry.method.name());
+    if (it == methods.end())
+      it =
+          methods
+              .emplace(entry.method.name(), entry.make_workspace ? entry.make_workspace() : nullptr)
+              .first;
+    return it->second.get();
   }
-  return "unknown";
-}
+};
 
-std::optional<Method> method_from_string(std::string_view name) {
-  if (name == "paper") return Method::paper;
-  if (name == "optimal") return Method::optimal;
-  return std::nullopt;
-}
-
-std::string_view to_string(StatusCode code) {
-  switch (code) {
-    case StatusCode::ok: return "ok";
-    case StatusCode::invalid_input: return "invalid_input";
-    case StatusCode::limits_exceeded: return "limits_exceeded";
-    case StatusCode::infeasible: return "infeasible";
-    case StatusCode::not_converged: return "not_converged";
-  }
-  return "unknown";
-}
-
-namespace {
-
-// The fields without a default are NaN until set: name the first one missing.
-void require_set(const Problem& problem) {
-  const ArmParams& a = problem.arm;
-  const std::pair<const char*, double> arm[] = {
-      {"arm.l1", a.l1}, {"arm.l2", a.l2}, {"arm.lc1", a.lc1}, {"arm.lc2", a.lc2},
-      {"arm.m1", a.m1}, {"arm.m2", a.m2}, {"arm.g", a.g}};
-  for (const auto& [name, value] : arm)
-    if (std::isnan(value))
-      throw InputError(std::string(name) + " must be finite, got nan (unset: it has no default)");
-  for (int j = 0; j < 2; ++j) {
-    const auto unset = [j](const char* limit) {  // built only for a message
-      return InputError(std::string(limit) + "[" + std::to_string(j) + "] (joint " +
-                        std::to_string(j + 1) +
-                        ") must be finite, got nan (unset: it has no default)");
-    };
-    if (std::isnan(problem.limits.velocity[j])) throw unset("limits.velocity");
-    if (std::isnan(problem.limits.acceleration[j])) throw unset("limits.acceleration");
-  }
-}
-
-}  // namespace
-
-void validate(const Problem& problem) {
-  require_set(problem);
-  validate(problem.arm);
-  validate_knots(problem.knots);
-  validate(problem.limits);
-  if (problem.profile) validate(*problem.profile, problem.knots.size());
-  if (problem.profile && problem.arc_length_profile)
-    throw InputError("speed_profile: give it by knot or by arc_length, not both");
-  if (problem.tolerance) detail::require_positive("path.tolerance", *problem.tolerance);
-  if (problem.speed_limit) detail::require_positive("speed_limit", *problem.speed_limit);
-  if (problem.geometry) {
-    // The knots must be the geometry's own (the planner refines them together).
-    constexpr double kOnGeometry = 1e-9;  // [m]
-    const auto& own = problem.geometry->knots();
-    if (own.size() != problem.knots.size())
-      throw InputError("path: " + std::to_string(problem.knots.size()) +
-                       " knots but the geometric path has " + std::to_string(own.size()));
-    for (std::size_t i = 0; i < own.size(); ++i)
-      if ((own[i] - problem.knots[i]).norm() > kOnGeometry)
-        throw InputError("knot " + std::to_string(i + 1) +
-                         " (y=" + detail::num(problem.knots[i][0]) +
-                         ", z=" + detail::num(problem.knots[i][1]) +
-                         ") is not the geometric path's knot (y=" + detail::num(own[i][0]) +
-                         ", z=" + detail::num(own[i][1]) + ")");
-  }
-}
-
-ArmParams paper_arm() {
-  ArmParams arm;
-  arm.l1 = arm.l2 = 1.6;
-  arm.lc1 = arm.lc2 = 0.8;
-  arm.m1 = arm.m2 = 1.0;
-  arm.ma = 1.0;
-  arm.mb = 4.0;
-  arm.I1 = arm.I2 = 0.0;
-  arm.g = 9.81;
-  return arm;
-}
-
-JointLimits paper_limits() {
-  JointLimits limits;
-  limits.velocity = {0.35, 0.5};
-  limits.acceleration = {0.4, 0.8};
-  return limits;
-}
-
-Problem paper_problem(std::vector<Vec2> knots) {
-  Problem p;
-  p.arm = paper_arm();
-  p.limits = paper_limits();
-  p.knots = std::move(knots);
-  return p;
-}
+}  // namespace detail
 
 Planner::Planner() : workspace_(std::make_unique<detail::PlannerWorkspace>()) {}
 Planner::~Planner() = default;
@@ -123,6 +37,15 @@ Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
 
 namespace {
+
+// A kind the method refuses is invalid input naming the method and the key.
+void require_supported(const MethodEntry& entry, const Problem& problem) {
+  for (LimitKind kind : kLimitKinds)
+    if (sets(problem, kind) && entry.handling(kind) == LimitHandling::refuses)
+      throw InputError("method '" + entry.method.name() + "' cannot honour " +
+                       std::string(config_key(kind)) + ": remove " + std::string(config_key(kind)) +
+                       " or choose another method");
+}
 
 // The profile capped by the tip-speed limit: every breakpoint above it is
 // lowered to it (the ramps between breakpoints then stay below it too).
@@ -134,14 +57,10 @@ Problem capped(Problem p) {
 
 // One elbow branch: the profile by knot, the geometry's refinement, the
 // position limits on the executed path.
-void plan_branch(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
-                 Result& result) {
+void plan_branch(const Problem& problem, const MethodOptions& options, const MethodEntry& entry,
+                 MethodWorkspace* ws, Result& result) {
   const detail::PlanMethod method = [&](const Problem& p, Result& r) {
-    switch (options.method) {
-      case Method::paper: detail::plan_paper(p, options.paper, ws, r); return;
-      case Method::optimal: detail::plan_optimal(p, options.optimal, ws, r); return;
-    }
-    throw InputError("method: unknown method " + std::to_string(static_cast<int>(options.method)));
+    entry.plan(p, options, ws, r);
   };
   // Most problems need neither rewrite: those are planned as given, not copied.
   std::optional<Problem> rewritten;
@@ -153,32 +72,42 @@ void plan_branch(const Problem& problem, const MethodOptions& options, detail::P
     return;
   }
   method(p, result);
-  if (result.status.code != StatusCode::infeasible) detail::check_position_limits(result);
+  if (result.has_motion()) detail::check_position_limits(result);
 }
 
-void run(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
-         Result& result) {
+void plan_elbow(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
+                Result& result) {
   validate(problem);
+  const MethodEntry& entry = method_entry(options.method);
+  entry.validate_options(options);
+  require_supported(entry, problem);
+  MethodWorkspace* method_ws = ws.of(entry);
   if (problem.elbow != Elbow::automatic) {
-    plan_branch(problem, options, ws, result);
+    plan_branch(problem, options, entry, method_ws, result);
     return;
   }
   // Positive unless only negative keeps the position limits.
   Problem p = problem;
   p.elbow = Elbow::positive;
   try {
-    plan_branch(p, options, ws, result);
+    plan_branch(p, options, entry, method_ws, result);
     return;
   } catch (const detail::PositionLimitError& positive) {
     p.elbow = Elbow::negative;
     try {
-      plan_branch(p, options, ws, result);
+      plan_branch(p, options, entry, method_ws, result);
     } catch (const detail::PositionLimitError& negative) {
       throw InputError(
           std::string("elbow: auto: neither branch stays within limits.position; positive: ") +
           positive.what() + "; negative: " + negative.what());
     }
   }
+}
+
+void run(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
+         Result& result) {
+  plan_elbow(problem, options, ws, result);
+  result.options = options;
 }
 
 }  // namespace
@@ -189,6 +118,7 @@ Status Planner::plan(const Problem& problem, const MethodOptions& options, Resul
   } catch (const InputError& e) {
     result = Result{};
     result.method = options.method;
+    result.options = options;
     result.problem = problem;
     result.status = {StatusCode::invalid_input, e.what()};
   }

@@ -41,27 +41,13 @@ void piece_extremes(const std::array<double, 4>& c, double x0, double h, Extreme
   consider(q / a);
 }
 
-// Time at path parameter s of the optimal law: within its stage sddot is
-// constant, so the stage takes its distance over the mean speed.
-double time_at_s(const OptimalDetails& d, double s) {
-  const auto& law = d.law;
-  const auto it = std::upper_bound(law.s.begin() + 1, law.s.end() - 1, s);
-  const auto k = static_cast<std::size_t>(it - (law.s.begin() + 1));
-  const double ds = s - law.s[k];
-  const double v = std::sqrt(std::max(0.0, law.sdot[k] * law.sdot[k] + 2.0 * law.sddot[k] * ds));
-  const double mean = law.sdot[k] + v;
-  return mean > 0.0 ? law.t[k] + 2.0 * ds / mean : law.t[k];
-}
-
 }  // namespace
 
 void check_position_limits(const Result& r) {
   const auto& limits = r.problem.limits.position;
-  if (!limits || r.breaks().size() < 2) return;
-  const auto* paper = r.paper();
-  const auto* optimal = r.optimal();
+  if (!limits || !r.has_motion()) return;
   for (std::size_t j = 0; j < 2; ++j) {
-    const CubicSpline& spline = paper ? paper->final.joint(static_cast<int>(j)) : optimal->path[j];
+    const CubicSpline& spline = r.motion.path[j];
     const Vec2& range = (*limits)[j];
     for (std::size_t i = 0; i < spline.piece_count(); ++i) {
       Extreme lo{0.0, HUGE_VAL}, hi{0.0, -HUGE_VAL};
@@ -70,7 +56,7 @@ void check_position_limits(const Result& r) {
       const bool below = lo.value<range[0], above = hi.value> range[1];
       if (!below && !above) continue;
       const Extreme& e = below ? lo : hi;
-      const double t = paper ? e.x - paper->final.knot_times().front() : time_at_s(*optimal, e.x);
+      const double t = r.motion.time_at(e.x);
       const Vec2 phi = r.state(t).phi;
       const Vec2 tip = forward_kinematics(r.problem.arm, phi);
       throw PositionLimitError(

@@ -117,7 +117,7 @@ inline std::string check_plan(const Result& r, const InvariantOptions& o = {}) {
   std::vector<double> times(r.breaks().begin(), r.breaks().end());
   for (int k = 0; k <= o.dense_samples; ++k) times.push_back(r.duration * k / o.dense_samples);
   Vec2 v = Vec2::Zero(), a = Vec2::Zero(), tau = Vec2::Zero(), jerk = Vec2::Zero();
-  State st;
+  JointState st;
   for (const double t : times) {
     r.at_time(t, st);
     if (!finite(st.phi) || !finite(st.dphi) || !finite(st.ddphi) || !finite(st.dddphi))
@@ -142,18 +142,21 @@ inline std::string check_plan(const Result& r, const InvariantOptions& o = {}) {
     if (lim.jerk && jerk[j] > bound(max_jerk[j]))
       return "dense |phi'''| " + str(jerk[j]) + joint + " above max_jerk() " + str(max_jerk[j]);
     // The checks are honest: a limit said to hold holds on the dense samples.
-    if (r.limits.velocity_ok && v[j] > lim.velocity[j] * (1.0 + tol))
+    if (r.checks.holds(LimitKind::velocity) && v[j] > lim.velocity[j] * (1.0 + tol))
       return "velocity_ok, but dense |phi'| " + str(v[j]) + joint + " > VL " + str(lim.velocity[j]);
-    if (r.limits.acceleration_ok && a[j] > lim.acceleration[j] * (1.0 + tol))
+    if (r.checks.holds(LimitKind::acceleration) && a[j] > lim.acceleration[j] * (1.0 + tol))
       return "acceleration_ok, but dense |phi''| " + str(a[j]) + joint + " > AL " +
              str(lim.acceleration[j]);
-    if (lim.torque && r.limits.torque_ok.value_or(false) && tau[j] > (*lim.torque)[j] * (1.0 + tol))
+    if (lim.torque && r.checks.torque_ratio && r.checks.holds(LimitKind::torque) &&
+        tau[j] > (*lim.torque)[j] * (1.0 + tol))
       return "torque_ok, but dense |tau| " + str(tau[j]) + joint + " > TL " + str((*lim.torque)[j]);
-    if (lim.jerk && r.limits.jerk_ok.value_or(false) && jerk[j] > (*lim.jerk)[j] * (1.0 + tol))
+    if (lim.jerk && r.checks.jerk_ratio && r.checks.holds(LimitKind::jerk) &&
+        jerk[j] > (*lim.jerk)[j] * (1.0 + tol))
       return "jerk_ok, but dense |phi'''| " + str(jerk[j]) + joint + " > JL " + str((*lim.jerk)[j]);
   }
-  if (r.limits_ok() != r.limits.all_ok()) return "limits_ok() disagrees with limits.all_ok()";
-  if (r.status.code == StatusCode::ok && !r.limits_ok())
+  if (r.checks.all_hold() != r.checks.all_hold())
+    return "limits_ok() disagrees with limits.all_ok()";
+  if (r.status.code == StatusCode::ok && !r.checks.all_hold())
     return "status ok, but a limit check fails";
 
   // The knots at their times: the joint angles and the tip.

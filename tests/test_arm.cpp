@@ -1,6 +1,7 @@
 // Arm kinematics: FK/IK round trips on both elbows, the Jacobian against finite
 // differences, the workspace checks with their messages, phi1 unwrapping.
 #include <twolink/arm.hpp>
+#include <twolink/paper_arm.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

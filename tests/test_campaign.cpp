@@ -10,7 +10,7 @@
 #include "invariants.hpp"
 
 #include <twolink/dynamics.hpp>
-#include <twolink/paper_example.hpp>
+#include <twolink/paper_arm.hpp>
 #include <twolink/planner.hpp>
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 // one `error:` line, which tests/test_cli.cpp checks on a few representative cases).
 #include <twolink/io/config.hpp>
 
-#include <twolink/paper_example.hpp>
+#include <twolink/paper_arm.hpp>
 #include <twolink/planner.hpp>
 
 #include "support/input_error.hpp"
@@ -374,8 +374,9 @@ TEST_F(ConfigErrors, UnreadableConfigFile) {
 // --- method: optimal -------------------------------------------------------------
 
 TEST_F(ConfigErrors, UnknownMethodAndZeroTorqueLimitAreNamed) {
-  expect_invalid_config("method: fastest\n" + kValid,
-                        {"method", "'paper' or 'optimal'", "'fastest'"});
+  expect_invalid_config(
+      "method: fastest\n" + kValid,
+      {"method", "must be one of 'paper', 'optimal', got 'fastest'", "'fastest'"});
   expect_invalid_config(
       kPath + "limits: {velocity: [0.35, 0.5], acceleration: [0.4, 0.8], torque: [0, 10]}\n",
       {"limits.torque[0]", "must be positive", "got 0"});

@@ -4,6 +4,7 @@
 // hand-derived static and centrifugal cases. Agreement with Orocos KDL is in
 // test_dynamics_kdl.cpp.
 #include <twolink/dynamics.hpp>
+#include <twolink/paper_arm.hpp>
 
 #include "support/random.hpp"
 
@@ -125,7 +126,7 @@ TEST(Dynamics, InverseUndoesForward) {
 
 // ---- 5. Energy conservation of an unforced motion (Boost.Odeint) ---------------
 
-using State = std::array<double, 4>;  // phi1, phi2, phi1', phi2'
+using JointState = std::array<double, 4>;  // phi1, phi2, phi1', phi2'
 
 struct EnergyTrace {
   double ke_min, ke_max;  // kinetic energy range [J]
@@ -139,7 +140,7 @@ EnergyTrace integrate_unforced(const ArmParams& arm, const Vec2& phi0, const Vec
   namespace odeint = boost::numeric::odeint;
   // A wrong model can make M indefinite and the motion blow up: throw rather than let
   // the adaptive stepper shrink its step forever (the test then fails, not hangs).
-  const auto rhs = [&arm](const State& x, State& dxdt, double /*t*/) {
+  const auto rhs = [&arm](const JointState& x, JointState& dxdt, double /*t*/) {
     const Vec2 ddphi =
         twolink::forward_dynamics(arm, {x[0], x[1]}, {x[2], x[3]}, Vec2::Zero());  // tau = 0
     if (!ddphi.allFinite()) throw std::runtime_error("non-finite acceleration");
@@ -153,16 +154,16 @@ EnergyTrace integrate_unforced(const ArmParams& arm, const Vec2& phi0, const Vec
   for (int k = 0; k * kObserveDt < t_end; ++k) times.push_back(k * kObserveDt);
   times.push_back(t_end);
 
-  const auto energy = [&arm](const State& x, double sign) {
+  const auto energy = [&arm](const JointState& x, double sign) {
     const Vec2 phi{x[0], x[1]};
     return twolink::kinetic_energy(arm, phi, {x[2], x[3]}) +
            sign * twolink::potential_energy(arm, phi);
   };
-  State x{phi0[0], phi0[1], dphi0[0], dphi0[1]};
+  JointState x{phi0[0], phi0[1], dphi0[0], dphi0[1]};
   const double e0 = energy(x, 1.0);
   const double wrong0 = energy(x, -1.0);
   EnergyTrace trace{1e300, -1e300, 0.0, 0.0, 0.0};
-  const auto observe = [&](const State& s, double t) {
+  const auto observe = [&](const JointState& s, double t) {
     const double ke = twolink::kinetic_energy(arm, {s[0], s[1]}, {s[2], s[3]});
     trace.ke_min = std::min(trace.ke_min, ke);
     trace.ke_max = std::max(trace.ke_max, ke);
@@ -171,7 +172,8 @@ EnergyTrace integrate_unforced(const ArmParams& arm, const Vec2& phi0, const Vec
     trace.t_last = t;
   };
   constexpr double kOdeTol = 1e-12;
-  auto stepper = odeint::make_controlled(kOdeTol, kOdeTol, odeint::runge_kutta_dopri5<State>());
+  auto stepper =
+      odeint::make_controlled(kOdeTol, kOdeTol, odeint::runge_kutta_dopri5<JointState>());
   // A correct model needs well under 100 steps per observation interval here.
   constexpr int kMaxStepsPerInterval = 2000;
   odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), 1e-4, observe,

@@ -1,6 +1,7 @@
 // The closed-form dynamics (method.md section 6) against an independent recursive
 // Newton-Euler solver (Orocos KDL).
 #include <twolink/dynamics.hpp>
+#include <twolink/paper_arm.hpp>
 
 #include <gtest/gtest.h>
 

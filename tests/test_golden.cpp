@@ -20,8 +20,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -120,8 +120,7 @@ json outputs(const Case& c) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   io::write_plan_files(dir, result, samples, config.output.rate);
-  std::ofstream(dir / "joint_trajectory.yaml")
-      << io::joint_trajectory_yaml(result, config.joints);
+  std::ofstream(dir / "joint_trajectory.yaml") << io::joint_trajectory_yaml(result, config.joints);
   json out;
   std::vector<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
@@ -188,12 +187,11 @@ TEST_P(Golden, OutputsMatchThePinnedRelease) {
   compare(golden, actual, c.name);
 }
 
-INSTANTIATE_TEST_SUITE_P(Examples, Golden, ::testing::ValuesIn(kCases),
-                         [](const auto& info) {
-                           std::string n = info.param.name;
-                           for (char& ch : n)
-                             if (ch == '-') ch = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Examples, Golden, ::testing::ValuesIn(kCases), [](const auto& info) {
+  std::string n = info.param.name;
+  for (char& ch : n)
+    if (ch == '-') ch = '_';
+  return n;
+});
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Numeric guards of the core: input that would make the dynamics or the speed fit
 // overflow, divide by zero or print misleading numbers is rejected with a message
 // naming the key and the value, or computed finitely.
+#include <twolink/paper_arm.hpp>
 #include <twolink/twolink.hpp>
 
 #include "../src/check.hpp"

@@ -11,7 +11,8 @@
 
 #include <twolink/dynamics.hpp>
 #include <twolink/jerk.hpp>
-#include <twolink/paper_example.hpp>
+#include <twolink/optimal.hpp>
+#include <twolink/paper_arm.hpp>
 #include <twolink/planner.hpp>
 
 #include <gtest/gtest.h>
@@ -78,12 +79,11 @@ const Result& path_h_plan(const Vec2& jerk) {
 
 // phi''' from the law and the path by the chain rule, independently of Result.
 Vec2 chain_rule_jerk(const Result& r, double t) {
-  const OptimalDetails& d = *r.optimal();
-  const auto q = d.law.at(t);
+  const auto q = r.motion.law.at(t);
   if (!(t > 0.0) || t >= r.duration) return Vec2::Zero();
   Vec2 out;
   for (int j = 0; j < 2; ++j) {
-    const auto& p = d.path[static_cast<std::size_t>(j)];
+    const auto& p = r.motion.path[static_cast<std::size_t>(j)];
     out[j] = p(q.s, 1) * q.sdddot + 3.0 * p(q.s, 2) * q.sdot * q.sddot +
              p(q.s, 3) * q.sdot * q.sdot * q.sdot;
   }
@@ -95,7 +95,7 @@ using Dense = test::DenseMaxima;
 // The maxima at kRate, and on a spread subset the Result's jerk is the chain rule's.
 Dense dense(const Result& r) {
   return test::dense_maxima(
-      r, test::times_at_rate(r.duration, kRate), [&](std::size_t i, double t, const State& s) {
+      r, test::times_at_rate(r.duration, kRate), [&](std::size_t i, double t, const JointState& s) {
         if (i % 97 != 1) return;
         const Vec2 c = chain_rule_jerk(r, t);
         for (int j = 0; j < 2; ++j)
@@ -131,13 +131,15 @@ double joint_lower_bound(const Result& r, const Vec2& jerk, int j) {
 }
 
 void expect_valid(const Result& r, const Vec2& jerk) {
-  ASSERT_TRUE(r.optimal() && r.optimal()->jerk) << r.status.message;
-  const auto& report = *r.optimal()->jerk;
+  ASSERT_TRUE(r.details_as<OptimalDetails>() && r.details_as<OptimalDetails>()->jerk)
+      << r.status.message;
+  const auto& report = *r.details_as<OptimalDetails>()->jerk;
   const auto& lim = r.problem.limits;
-  EXPECT_TRUE(r.limits_ok()) << r.status.message << " ratio " << r.optimal()->limit_ratio;
+  EXPECT_TRUE(r.checks.all_hold())
+      << r.status.message << " ratio " << r.details_as<OptimalDetails>()->limit_ratio;
   EXPECT_TRUE(r.status.ok()) << r.status.name() << ": " << r.status.message;
   EXPECT_TRUE(report.converged) << report.solver_message;
-  ASSERT_TRUE(r.limits.jerk_ok && r.limits.jerk_ratio);
+  ASSERT_TRUE(r.checks.jerk_ratio);
   const Dense d = dense(r);
   const Vec2 max_jerk = r.max_jerk(), max_torque = r.max_torque();
   for (int j = 0; j < 2; ++j) {
@@ -150,18 +152,18 @@ void expect_valid(const Result& r, const Vec2& jerk) {
     EXPECT_GE(r.maxima.acceleration[j], d.acceleration[j] * (1.0 - kBoundSlack));
     EXPECT_GE(max_jerk[j], d.jerk[j] * (1.0 - kBoundSlack));
     EXPECT_GE(max_torque[j], d.torque[j] * (1.0 - kBoundSlack));
-    EXPECT_NEAR((*r.limits.jerk_ratio)[j], max_jerk[j] / jerk[j], 1e-12);
+    EXPECT_NEAR((*r.checks.jerk_ratio)[j], max_jerk[j] / jerk[j], 1e-12);
   }
   // Rest with zero acceleration at both ends.
   for (double t : {0.0, r.duration}) {
-    const State s = r.state(t);
+    const JointState s = r.state(t);
     EXPECT_LT(s.dphi.norm(), 1e-9);
     EXPECT_LT(s.ddphi.norm(), 1e-9);
   }
   // Continuous accelerations: across every stage boundary the change is O(J eps),
   // and the waypoints carry the exact value there.
-  const auto& law = r.optimal()->law;
-  const auto& wp = r.optimal()->waypoints;
+  const auto& law = r.motion.law;
+  const auto& wp = r.details_as<OptimalDetails>()->waypoints;
   ASSERT_EQ(wp.size(), law.t.size());
   for (std::size_t k = 1; k + 1 < law.t.size(); ++k) {
     const Vec2 after = r.state(law.t[k] + kEps).ddphi, before = r.state(law.t[k] - kEps).ddphi;
@@ -183,12 +185,13 @@ class PathH : public ::testing::TestWithParam<double> {};
 TEST_P(PathH, LimitsHoldOnTheContinuousLaw) {
   const Vec2 jerk = Vec2(1.0, 2.0) * GetParam();
   const Result& r = path_h_plan(jerk);
-  const auto& rep = *r.optimal()->jerk;
-  const Vec2 ratio = r.limits.jerk_ratio.value_or(Vec2::Zero());
+  const auto& rep = *r.details_as<OptimalDetails>()->jerk;
+  const Vec2 ratio = r.checks.jerk_ratio.value_or(Vec2::Zero());
   std::printf("path H, jerk (%g, %g): %.5f s (jerk-free %.5f s), limit ratio %.6f, jerk ratio "
               "(%.6f, %.6f), %zu stages, %d iterations, %d rounds\n",
-              jerk[0], jerk[1], r.duration, rep.jerk_free_duration, r.optimal()->limit_ratio,
-              ratio[0], ratio[1], rep.stages, rep.iterations, r.optimal()->refinements);
+              jerk[0], jerk[1], r.duration, rep.jerk_free_duration,
+              r.details_as<OptimalDetails>()->limit_ratio, ratio[0], ratio[1], rep.stages,
+              rep.iterations, r.details_as<OptimalDetails>()->refinements);
   expect_valid(r, jerk);
 }
 
@@ -200,7 +203,7 @@ TEST(Jerk, DurationFallsWithTheJerkLimitTowardsTheJerkFreeOne) {
     const Result& r = path_h_plan(Vec2(f, 2.0 * f));
     EXPECT_LT(r.duration, last) << "jerk factor " << f;
     last = r.duration;
-    jerk_free = r.optimal()->jerk->jerk_free_duration;
+    jerk_free = r.details_as<OptimalDetails>()->jerk->jerk_free_duration;
   }
   EXPECT_LT(last, jerk_free * 1.01);  // jerk (20, 40): within 1 % of the jerk-free optimum
 }
@@ -236,9 +239,9 @@ TEST(Jerk, DefaultGridWithinOnePercentOfAFinerOne) {
   const int fine_stages = slow_tests() ? 1000 : 500;
   const Result fine = plan_jerk(path_h(), jerk, fine_stages);
   std::printf("path H, jerk (0.5, 1): default %.5f s (%zu stages), fine %.5f s (%zu stages)\n",
-              coarse.duration, coarse.optimal()->jerk->stages, fine.duration,
-              fine.optimal()->jerk->stages);
-  EXPECT_TRUE(fine.limits_ok()) << fine.status.message;
+              coarse.duration, coarse.details_as<OptimalDetails>()->jerk->stages, fine.duration,
+              fine.details_as<OptimalDetails>()->jerk->stages);
+  EXPECT_TRUE(fine.checks.all_hold()) << fine.status.message;
   EXPECT_LE(coarse.duration, fine.duration * 1.01);
   EXPECT_GE(coarse.duration, fine.duration * (1.0 - 1e-3));
 }
@@ -256,23 +259,24 @@ TEST(Jerk, TorqueLimitsAndProfileHold) {
   // Torque limits 3 % below what the motion without them needs (they bind),
   // but above what holding the arm still anywhere on the path needs.
   const Result free = plan_jerk(problem, jerk, kCoarseStages);
-  ASSERT_TRUE(free.limits_ok()) << free.status.message;
+  ASSERT_TRUE(free.checks.all_hold()) << free.status.message;
   Vec2 gravity = Vec2::Zero();
   for (const Vec2& phi : free.knot_angles)
     gravity =
         gravity.cwiseMax(inverse_dynamics(problem.arm, phi, Vec2::Zero(), Vec2::Zero()).cwiseAbs());
   problem.limits.torque = (free.max_torque() * 0.97).cwiseMax(gravity * 1.02);
   const Result r = plan_jerk(problem, jerk, kCoarseStages);
-  EXPECT_TRUE(r.limits_ok()) << r.status.message;
+  EXPECT_TRUE(r.checks.all_hold()) << r.status.message;
   EXPECT_TRUE(r.status.ok()) << r.status.message;
-  ASSERT_TRUE(r.limits.torque_ok);
+  ASSERT_TRUE(r.checks.torque_ratio);
   EXPECT_GE(r.duration, free.duration * (1.0 - kNestedSlack));
   std::printf("profile: %.5f s (%d iterations, %d rounds); with torque limits (%g, %g) N m (free "
               "needs %g, %g): %.5f s (%d iterations, %d rounds)\n",
-              free.duration, free.optimal()->jerk->iterations, free.optimal()->refinements,
-              (*problem.limits.torque)[0], (*problem.limits.torque)[1], free.max_torque()[0],
-              free.max_torque()[1], r.duration, r.optimal()->jerk->iterations,
-              r.optimal()->refinements);
+              free.duration, free.details_as<OptimalDetails>()->jerk->iterations,
+              free.details_as<OptimalDetails>()->refinements, (*problem.limits.torque)[0],
+              (*problem.limits.torque)[1], free.max_torque()[0], free.max_torque()[1], r.duration,
+              r.details_as<OptimalDetails>()->jerk->iterations,
+              r.details_as<OptimalDetails>()->refinements);
   ASSERT_TRUE(r.knot_speed_error);
   const Dense d = dense(r);
   for (int j = 0; j < 2; ++j)
@@ -314,12 +318,13 @@ TEST(Jerk, PaperMethodReportsItsJerkAgainstTheLimit) {
   Problem p = path_h();
   p.limits.jerk = Vec2(0.5, 1.0);
   const Result r = plan(p);  // paper method: ignores the jerk limit, reports it
-  ASSERT_TRUE(r.limits.jerk_ratio && r.limits.jerk_ok);
+  ASSERT_TRUE(r.checks.jerk_ratio);
   for (int j = 0; j < 2; ++j)
-    EXPECT_NEAR((*r.limits.jerk_ratio)[j], r.max_jerk()[j] / (*p.limits.jerk)[j], 1e-12);
-  EXPECT_EQ(*r.limits.jerk_ok, (r.limits.jerk_ratio->array() <= 1.0 + kLimitCheckTolerance).all());
-  if (!*r.limits.jerk_ok) {
-    EXPECT_FALSE(r.limits_ok());
+    EXPECT_NEAR((*r.checks.jerk_ratio)[j], r.max_jerk()[j] / (*p.limits.jerk)[j], 1e-12);
+  EXPECT_EQ(r.checks.holds(LimitKind::jerk),
+            (r.checks.jerk_ratio->array() <= 1.0 + kLimitCheckTolerance).all());
+  if (!r.checks.holds(LimitKind::jerk)) {
+    EXPECT_FALSE(r.checks.all_hold());
   }
 }
 

@@ -66,7 +66,7 @@ Check check_quintic(const Result& r, const std::vector<io::TrajectoryPoint>& pts
     const double h = static_cast<double>(b.nanoseconds - a.nanoseconds) * 1e-9;
     for (int k = 0; k <= samples; ++k) {
       const double u = h * k / samples;
-      const State s = r.state(std::min(t0 + u, r.duration));
+      const JointState s = r.state(std::min(t0 + u, r.duration));
       for (int j = 0; j < 2; ++j) {
         const Q q = hermite5(a.positions[j], a.velocities[j], a.accelerations[j], b.positions[j],
                              b.velocities[j], b.accelerations[j], h, u);
@@ -142,8 +142,8 @@ TEST(JointTrajectory, QuinticThroughThePointsHoldsEveryExamplePlan) {
           1e-9);
     const Check c = check_quintic(r, pts, 64);
     // The plan's own ratios: the quintic may not add more than 0.1 % to them.
-    const double plan_v = r.limits.velocity_ratio.maxCoeff();
-    const double plan_a = r.limits.acceleration_ratio.maxCoeff();
+    const double plan_v = r.checks.velocity_ratio.maxCoeff();
+    const double plan_a = r.checks.acceleration_ratio.maxCoeff();
     std::printf("  %-45s %6zu points, max deviation %.2e rad, velocity ratio %.6f (plan %.6f), "
                 "acceleration ratio %.6f (plan %.6f)\n",
                 name.c_str(), c.points, c.max_deviation, c.max_velocity_ratio, plan_v,

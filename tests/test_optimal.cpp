@@ -3,9 +3,10 @@
 // torques against the inverse dynamics, the paper example's profile tracking,
 // every degenerate input, and seeded random paths, limits and profiles.
 #include <twolink/io/paper_example.hpp>
+#include <twolink/optimal.hpp>
 
 #include <twolink/dynamics.hpp>
-#include <twolink/paper_example.hpp>
+#include <twolink/paper_arm.hpp>
 #include <twolink/planner.hpp>
 
 #include "support/dense.hpp"
@@ -55,18 +56,18 @@ struct Dense : test::DenseMaxima {
 };
 
 bool in_shortfall(const Result& plan, double t) {
-  return std::any_of(plan.optimal()->profile_shortfalls.begin(),
-                     plan.optimal()->profile_shortfalls.end(),
+  return std::any_of(plan.details_as<OptimalDetails>()->profile_shortfalls.begin(),
+                     plan.details_as<OptimalDetails>()->profile_shortfalls.end(),
                      [t](const ProfileShortfall& f) { return t >= f.t_from && t <= f.t_to; });
 }
 
 // Every grid time, then `samples` + 1 evenly spaced ones.
 Dense dense(const Result& plan, int samples = kDenseSamples) {
-  std::vector<double> times(plan.optimal()->law.t);
+  std::vector<double> times(plan.motion.law.t);
   for (double t : test::evenly_spaced_times(plan.duration, samples)) times.push_back(t);
   Dense d;
   static_cast<test::DenseMaxima&>(d) =
-      test::dense_maxima(plan, times, [&](std::size_t, double t, const State& s) {
+      test::dense_maxima(plan, times, [&](std::size_t, double t, const JointState& s) {
         if (!plan.problem.profile) return;
         const double speed = tip_velocity(plan.problem.arm, s.phi, s.dphi).norm();
         const double bound = *plan.profile_speed(t);
@@ -94,7 +95,8 @@ void expect_within_limits(const Result& plan) {
     EXPECT_LE(d.acceleration[j], plan.maxima.acceleration[j] * (1.0 + 1e-9) + 1e-12);
     EXPECT_LE(d.torque[j], plan.max_torque()[j]);
   }
-  EXPECT_TRUE(plan.limits_ok()) << "limit ratio " << plan.optimal()->limit_ratio;
+  EXPECT_TRUE(plan.checks.all_hold())
+      << "limit ratio " << plan.details_as<OptimalDetails>()->limit_ratio;
   EXPECT_EQ(plan.status.code, StatusCode::ok) << plan.status.message;
   if (plan.problem.profile) {
     EXPECT_LE(d.profile_excess, kProfileSlack);
@@ -124,7 +126,7 @@ TEST(Optimal, PathHWithBindingTorqueLimitsIsSlowerAndStaysWithinThem) {
   EXPECT_NEAR(plan.duration, 7.265, 0.002 * 7.265);
   expect_within_limits(plan);
   // The torque limit binds somewhere: the motion is slower than without it.
-  EXPECT_GT(plan.optimal()->limit_ratio, 1.0 - 1e-6);
+  EXPECT_GT(plan.details_as<OptimalDetails>()->limit_ratio, 1.0 - 1e-6);
   EXPECT_GT(plan.duration, plan_optimal(path_h()).duration);
 }
 
@@ -171,12 +173,12 @@ TEST(Optimal, PaperExampleFollowsItsProfile) {
   const Result plan = plan_optimal(input);
   ASSERT_TRUE(plan.knot_speed_error.has_value());
   EXPECT_LE(plan.knot_speed_error->error_norm, 1e-6);
-  EXPECT_TRUE(
-      plan.optimal()->profile_shortfalls.empty());  // the limits allow the profile everywhere
+  EXPECT_TRUE(plan.details_as<OptimalDetails>()
+                  ->profile_shortfalls.empty());  // the limits allow the profile everywhere
   const Dense d = dense(plan);
   EXPECT_LE(d.profile_excess, kProfileSlack);
   EXPECT_LE(d.profile_deviation, kProfileSlack);
-  EXPECT_LE(plan.optimal()->max_profile_excess, kProfileSlack);
+  EXPECT_LE(plan.details_as<OptimalDetails>()->max_profile_excess, kProfileSlack);
   expect_within_limits(plan);
   // The profile's cruise at 0.3 m/s: at knot 16 the tip moves at it.
   EXPECT_NEAR(plan.knot_speed_error->speed[15], 0.3, 1e-9);
@@ -187,8 +189,8 @@ TEST(Optimal, ProfileShortfallIsReportedWhereLimitsBind) {
   Problem input = path_h();
   input.profile = SpeedProfile{{{1, 0.0}, {11, 2.0}, {51, 2.0}, {61, 0.0}}};
   const Result plan = plan_optimal(input);
-  ASSERT_FALSE(plan.optimal()->profile_shortfalls.empty());
-  const auto& f = plan.optimal()->profile_shortfalls.front();
+  ASSERT_FALSE(plan.details_as<OptimalDetails>()->profile_shortfalls.empty());
+  const auto& f = plan.details_as<OptimalDetails>()->profile_shortfalls.front();
   EXPECT_LT(f.s_from, f.s_to);
   EXPECT_GE(f.knot_from, 1);
   EXPECT_LE(f.knot_to, 61);
@@ -200,15 +202,15 @@ TEST(Optimal, ProfileShortfallIsReportedWhereLimitsBind) {
 
 TEST(Optimal, WaypointsMatchTheContinuousResult) {
   const Result plan = plan_optimal(io::paper_example_config(61).problem);
-  ASSERT_EQ(plan.optimal()->waypoints.size(), plan.optimal()->law.t.size());
-  for (const auto& w : plan.optimal()->waypoints) {
+  ASSERT_EQ(plan.details_as<OptimalDetails>()->waypoints.size(), plan.motion.law.t.size());
+  for (const auto& w : plan.details_as<OptimalDetails>()->waypoints) {
     EXPECT_LT((w.phi - plan.state(w.t).phi).norm(), 1e-9);
     EXPECT_LT((w.dphi - plan.state(w.t).dphi).norm(), 1e-9);
     for (int j = 0; j < 2; ++j)
       EXPECT_LE(std::abs(w.ddphi[j]), plan.problem.limits.acceleration[j] * (1.0 + kLimitSlack));
   }
-  EXPECT_EQ(plan.optimal()->waypoints.front().t, 0.0);
-  EXPECT_EQ(plan.optimal()->waypoints.back().t, plan.duration);
+  EXPECT_EQ(plan.details_as<OptimalDetails>()->waypoints.front().t, 0.0);
+  EXPECT_EQ(plan.details_as<OptimalDetails>()->waypoints.back().t, plan.duration);
   const auto samples = sample(plan, 100.0);
   EXPECT_EQ(samples.back().t, plan.duration);
   EXPECT_TRUE(samples.front().profile_speed.has_value());
@@ -363,7 +365,7 @@ TEST(Optimal, ProfileExcessBetweenTheFirstSamplesFromRestIsFound) {
   ASSERT_TRUE(input.profile.has_value());
   const Result plan = plan_optimal(input);
   ASSERT_EQ(plan.status.code, StatusCode::ok) << plan.status.message;
-  const double t1 = plan.optimal()->law.t[1];  // the first stage, densely
+  const double t1 = plan.motion.law.t[1];  // the first stage, densely
   double excess = 0.0;
   for (int k = 0; k <= 10000; ++k) {
     const double t = t1 * k / 10000;

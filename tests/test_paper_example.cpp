@@ -90,8 +90,8 @@ TEST_P(PaperExample, MatchesIndependentImplementation) {
   const auto config = io::paper_example_config(ref.knots);
   ASSERT_EQ(config.problem.knots.size(), static_cast<std::size_t>(ref.knots));
   const Result result = twolink::plan(config.problem, config.method);
-  ASSERT_NE(result.paper(), nullptr);
-  const PaperDetails& plan = *result.paper();
+  ASSERT_NE(result.details_as<PaperDetails>(), nullptr);
+  const PaperDetails& plan = *result.details_as<PaperDetails>();
 
   for (int j = 0; j < 2; ++j) {
     expect_rel(plan.initial_peaks.max_velocity[j], ref.initial_velocity[j], kRelNorm,
@@ -129,7 +129,7 @@ TEST_P(PaperExample, MatchesIndependentImplementation) {
                "final phi''");
     expect_rel(torque_at_knots[j], ref.final_torque_at_knots[j], kRelNorm, "final torque");
   }
-  EXPECT_TRUE(result.limits_ok());
+  EXPECT_TRUE(result.checks.all_hold());
   EXPECT_EQ(result.status.code, StatusCode::ok);
   EXPECT_EQ(plan.limit_rescale, 1.0);  // the example holds the limits after the fit
 }
@@ -143,7 +143,7 @@ TEST(PaperExample, TightScalingFactorMatchesReference) {
     config.method.paper.linear_scaling = LinearScalingVariant::tight;
     config.problem.profile.reset();
     const Result result = twolink::plan(config.problem, config.method);
-    const PaperDetails& plan = *result.paper();
+    const PaperDetails& plan = *result.details_as<PaperDetails>();
     expect_rel(plan.linear.lambda2, ref->lambda2_tight, kRelTime, "lambda2 (tight)");
     if (ref->knots == 61) expect_rel(plan.final_peaks.tf, 54.621827694, kRelTime, "tf (tight)");
   }

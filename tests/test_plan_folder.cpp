@@ -1,5 +1,5 @@
-// The plan folder round trip: write_plan_files writes exactly the files
-// plan_folder::files_of(method) lists, each with its header, and
+// The plan folder round trip: write_plan_files writes exactly the files each
+// built-in method's folder holds (files_of below), each with its header, and
 // read_plan_folder reads them back and rejects a folder missing any of them.
 #include <twolink/io/config.hpp>
 #include <twolink/io/csv.hpp>
@@ -24,6 +24,16 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace pf = twolink::io::plan_folder;
+
+// The files of each built-in method's folder: the common ones, and the paper
+// method's report tables (its stages before the final motion).
+std::vector<pf::File> files_of(const twolink::Method& method) {
+  auto files = pf::common_files();
+  if (method == twolink::Method::paper)
+    for (const pf::File* f : {&pf::kIterations, &pf::kInitialTrajectory, &pf::kIterationKnots})
+      files.push_back(*f);
+  return files;
+}
 using nlohmann::json;
 using namespace twolink;
 
@@ -82,7 +92,7 @@ TEST_P(PlanFolderRoundTrip, ExactlyTheMethodsFilesWithTheirHeaders) {
   const Written w = write_folder(dir, method);
 
   std::vector<std::string> expected{std::string(pf::kMarker)};
-  for (const pf::File& f : pf::files_of(method)) {
+  for (const pf::File& f : files_of(method)) {
     SCOPED_TRACE(std::string(f.name));
     expected.emplace_back(f.name);
     ASSERT_TRUE(fs::is_regular_file(dir / f.name));
@@ -100,7 +110,7 @@ TEST_P(PlanFolderRoundTrip, ExactlyTheMethodsFilesWithTheirHeaders) {
   EXPECT_EQ(on_disk, expected);
 
   const io::PlanFolder p = io::read_plan_folder(dir);
-  EXPECT_EQ(p.method, method);
+  EXPECT_EQ(p.method, method.name());
   EXPECT_EQ(p.knot_count, 61u);
   EXPECT_EQ(p.knots.rows(), 61u);
   EXPECT_EQ(p.trajectory.rows(), w.samples.size());
@@ -119,10 +129,10 @@ TEST_P(PlanFolderRoundTrip, ExactlyTheMethodsFilesWithTheirHeaders) {
   EXPECT_EQ(p.iteration_knots.has_value(), paper);
   EXPECT_EQ(p.initial_tf.has_value(), paper);
   EXPECT_EQ(p.has_speed_fit(), paper);
-  EXPECT_EQ(p.waypoints.has_value(), !paper);
+  EXPECT_TRUE(p.waypoints.has_value());  // both methods write the ROS points
   if (paper) {
-    EXPECT_EQ(p.best_iteration, w.result.paper()->speed_fit->best_iteration);
-    EXPECT_EQ(*p.initial_tf, w.result.paper()->initial.duration());
+    EXPECT_EQ(p.best_iteration, w.result.details_as<PaperDetails>()->speed_fit->best_iteration);
+    EXPECT_EQ(*p.initial_tf, w.result.details_as<PaperDetails>()->initial.duration());
   } else {
     // waypoints.csv holds the points of the ROS export, chosen for quintic interpolation.
     EXPECT_EQ(p.waypoints->rows(), io::joint_trajectory_points(w.result).size());
@@ -134,7 +144,7 @@ TEST_P(PlanFolderRoundTrip, MissingFileIsNamed) {
   const Method method = GetParam();
   const fs::path root = fresh_dir(std::string(to_string(method)) + "-missing");
   write_folder(root / "plan", method);
-  for (const pf::File& f : pf::files_of(method)) {
+  for (const pf::File& f : files_of(method)) {
     SCOPED_TRACE(std::string(f.name));
     const fs::path copy = root / "copy";
     fs::remove_all(copy);
@@ -156,16 +166,22 @@ INSTANTIATE_TEST_SUITE_P(Methods, PlanFolderRoundTrip,
 TEST(PlanFolderReader, MethodComesFromTheSummary) {
   const fs::path root = fresh_dir("method");
   write_folder(root / "plan", Method::optimal);
-  // An optimal folder claiming to be a paper plan lacks the paper's files.
+  // An optimal folder whose summary claims another method disagrees with plan.json.
   const fs::path summary = root / "plan" / pf::kSummary.name;
   json s = json::parse(read_file(summary));
   s["method"] = "paper";
   std::ofstream(summary) << s.dump(2);
-  EXPECT_NE(message_of(root / "plan").find("iterations.csv"), std::string::npos)
+  EXPECT_NE(message_of(root / "plan").find("summary.json of method paper"), std::string::npos)
       << message_of(root / "plan");
   s["method"] = "fastest";
   std::ofstream(summary) << s.dump(2);
-  EXPECT_NE(message_of(root / "plan").find("'fastest'"), std::string::npos);
+  EXPECT_NE(message_of(root / "plan").find("summary.json of method fastest"), std::string::npos);
+  // A summary that lists a file the folder lacks names it.
+  s["method"] = "optimal";
+  s["files"].push_back("iterations.csv");
+  std::ofstream(summary) << s.dump(2);
+  EXPECT_NE(message_of(root / "plan").find("iterations.csv"), std::string::npos);
+  s["files"].erase(s["files"].size() - 1);
   s.erase("method");
   std::ofstream(summary) << s.dump(2);
   EXPECT_NE(message_of(root / "plan").find("/method"), std::string::npos);

@@ -35,8 +35,8 @@ TEST(FigureData, FilesDescribeThePlan) {
   const fs::path dir = fresh_dir("data");
   const auto config = io::paper_example_config(61);
   const Result result = plan(config.problem, config.method);
-  const PaperDetails& paper = *result.paper();
-  io::write_figure_data(dir, result, 100.0);
+  const PaperDetails& paper = *result.details_as<PaperDetails>();
+  io::write_plan_files(dir, result, sample(result, 100.0), 100.0);
 
   const auto initial = read_csv_rows(dir / "initial_trajectory.csv");
   EXPECT_EQ(read_file(dir / "initial_trajectory.csv").substr(0, 9), "t,phi1,ph");
@@ -75,7 +75,7 @@ TEST(FigureData, OptimalHasNoPaperStages) {
   const fs::path dir = fresh_dir("data-optimal");
   const auto config = optimal_example(61);
   const Result result = plan(config.problem, config.method);
-  io::write_figure_data(dir, result, 100.0);
+  io::write_plan_files(dir, result, sample(result, 100.0), 100.0);
   const json j = json::parse(read_file(dir / "plan.json"));
   EXPECT_EQ(j["method"], "optimal");
   EXPECT_TRUE(j["initial"].is_null());

@@ -1,6 +1,7 @@
 // Seeded random property tests over the whole pipeline. rapidcheck prints the
 // seed of a failing case; reproduce or scale with e.g.
 //   RC_PARAMS="seed=42 max_success=2000" ./test_properties
+#include <twolink/paper_arm.hpp>
 #include <twolink/twolink.hpp>
 
 #include <gtest/gtest.h>
@@ -73,7 +74,7 @@ RC_GTEST_PROP(Pipeline, RandomInputsGiveFiniteResultsAndFeasibleScaling, ()) {
   const Problem& input = c.problem;
   const TrapFloatingPointErrors trap;
   const Result result = twolink::plan(input, c.options);
-  const PaperDetails& plan = *result.paper();
+  const PaperDetails& plan = *result.details_as<PaperDetails>();
 
   // Linear scaling: every limit holds on the continuous scaled spline.
   constexpr double kSlack = 1e-9;
@@ -104,7 +105,8 @@ RC_GTEST_PROP(Pipeline, RandomInputsGiveFiniteResultsAndFeasibleScaling, ()) {
     if (s.profile_speed) RC_ASSERT(std::isfinite(*s.profile_speed) && *s.profile_speed >= 0);
   }
   // Limits that always hold: the final motion is within them (enforce_limits).
-  RC_ASSERT(result.limits.velocity_ok && result.limits.acceleration_ok);
+  RC_ASSERT(result.checks.holds(LimitKind::velocity) &&
+            result.checks.holds(LimitKind::acceleration));
   RC_ASSERT(result.status.code == StatusCode::ok);
   if (plan.speed_fit) {
     RC_ASSERT(std::isfinite(result.knot_speed_error->error_norm));

@@ -114,9 +114,8 @@ std::vector<double> loop_times(const Result& r) {
   for (double t = -1.0; t <= r.duration + 1.0; t += 1e-3) times.push_back(t);
   for (double b : r.breaks())
     for (double t : {b, std::nextafter(b, -1e300), std::nextafter(b, 1e300)}) times.push_back(t);
-  for (double t :
-       {0.0, -0.0, r.duration, -1e300, 1e300, -std::numeric_limits<double>::infinity(),
-        std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
+  for (double t : {0.0, -0.0, r.duration, -1e300, 1e300, -std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::infinity()})
     times.push_back(t);
   return times;
 }
@@ -128,7 +127,7 @@ TEST_P(Realtime, AtTimeAndTheDynamicsAllocateNothing) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const std::vector<double> times = loop_times(r);
   const ArmParams& arm = r.problem.arm;
-  State state;            // caller storage, reused every cycle
+  JointState state;       // caller storage, reused every cycle
   double checksum = 0.0;  // keeps the calls from being optimised away
   const long count = allocations_of([&] {
     for (double t : times) {
@@ -181,16 +180,21 @@ TEST_P(Realtime, PlanningAgainDoesNotAllocateMore) {
 TEST_P(Realtime, BeforeTheStartAndAfterTheEndTheArmRestsAtTheEnds) {
   const Result r = plan_with(GetParam());
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const State start = r.state(0.0), end = r.state(r.duration);
+  const JointState start = r.state(0.0), end = r.state(r.duration);
   // The motion's ends are the first and last knots, at rest.
   EXPECT_LT((start.phi - r.knot_angles.front()).norm(), 1e-9);
   EXPECT_LT((end.phi - r.knot_angles.back()).norm(), 1e-9);
   EXPECT_LT(start.dphi.norm(), 1e-12);
   EXPECT_LT(end.dphi.norm(), 1e-12);
-  for (double t : {-1e-9, -1.0, -1e300, -std::numeric_limits<double>::infinity(),
-                   std::numeric_limits<double>::quiet_NaN()}) {
+  // A NaN time is no time: state() refuses it, at_time() passes the NaN on
+  // (allocation-free, no throw in a control loop) so no real state is taken for it.
+  EXPECT_THROW(r.state(std::numeric_limits<double>::quiet_NaN()), InputError);
+  JointState nan_state;
+  r.at_time(std::numeric_limits<double>::quiet_NaN(), nan_state);
+  EXPECT_TRUE(nan_state.phi.array().isNaN().all() && nan_state.dphi.array().isNaN().all());
+  for (double t : {-1e-9, -1.0, -1e300, -std::numeric_limits<double>::infinity()}) {
     SCOPED_TRACE(t);
-    const State s = r.state(t);
+    const JointState s = r.state(t);
     EXPECT_EQ(s.phi, start.phi);
     EXPECT_EQ(s.dphi, Vec2::Zero());
     EXPECT_EQ(s.ddphi, Vec2::Zero());
@@ -199,18 +203,18 @@ TEST_P(Realtime, BeforeTheStartAndAfterTheEndTheArmRestsAtTheEnds) {
   for (double t : {std::nextafter(r.duration, 1e300), r.duration + 1e-9, r.duration + 1.0, 1e300,
                    std::numeric_limits<double>::infinity()}) {
     SCOPED_TRACE(t);
-    const State s = r.state(t);
+    const JointState s = r.state(t);
     EXPECT_EQ(s.phi, end.phi);
     EXPECT_EQ(s.dphi, Vec2::Zero());
     EXPECT_EQ(s.ddphi, Vec2::Zero());
     EXPECT_EQ(s.dddphi, Vec2::Zero());
   }
   // state(duration) is the motion's end: the limit of the states just before it.
-  const State before = r.state(std::nextafter(r.duration, 0.0));
+  const JointState before = r.state(std::nextafter(r.duration, 0.0));
   EXPECT_LT((before.phi - end.phi).norm(), 1e-9);
   EXPECT_LT((before.dphi - end.dphi).norm(), 1e-9);
   // And the same from at_time into caller storage holding an earlier state.
-  State reused = r.state(0.5 * r.duration);
+  JointState reused = r.state(0.5 * r.duration);
   r.at_time(r.duration + 1.0, reused);
   EXPECT_EQ(reused.phi, end.phi);
   EXPECT_EQ(reused.dphi, Vec2::Zero());

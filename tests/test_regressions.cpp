@@ -4,7 +4,7 @@
 #include "support/input_error.hpp"
 
 #include <twolink/io/config.hpp>
-#include <twolink/paper_example.hpp>
+#include <twolink/paper_arm.hpp>
 #include <twolink/planner.hpp>
 
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
 // Linear time scaling (method.md section 3): every limit holds on the continuous
 // scaled spline; with `tight` the binding limit holds with equality.
+#include <twolink/paper_arm.hpp>
 #include <twolink/twolink.hpp>
 
 #include <gtest/gtest.h>

@@ -1,6 +1,7 @@
 // The speed profile (method.md section 4) and the nonlinear time scaling
 // (section 5): profile evaluation, the error and lambda norms, the interval
 // update with its clamps, and the selection rule.
+#include <twolink/paper_arm.hpp>
 #include <twolink/twolink.hpp>
 
 #include <gmock/gmock.h>
@@ -157,7 +158,7 @@ TEST(SpeedFit, ConvergesOnAFinePath) {
   const Result result = twolink::plan(input, options);
   EXPECT_LT(result.knot_speed_error->error_norm, 0.01);
   EXPECT_LT(result.knot_speed_error->error_norm,
-            result.paper()->speed_fit->history[0].error_norm / 10);
+            result.details_as<PaperDetails>()->speed_fit->history[0].error_norm / 10);
 }
 
 TEST(SpeedFit, OptionsValidation) {

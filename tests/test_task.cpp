@@ -3,6 +3,7 @@
 // cap, joint position limits, elbow auto, tf auto, profiles by arc length and
 // the final rescale of the paper method.
 #include <twolink/io/config.hpp>
+#include <twolink/paper_method.hpp>
 #include "support/input_error.hpp"
 
 #include <twolink/planner.hpp>
@@ -111,8 +112,8 @@ TEST_P(BothMethods, TipSpeedCapHolds) {
   const double dense = dense_max(r, [](const Sample& s) { return s.speed; });
   EXPECT_LE(dense, r.max_tip_speed());
   EXPECT_LE(dense, kCap * (1.0 + 1e-9)) << "dense tip speed " << dense;
-  ASSERT_TRUE(r.limits.tip_speed_ok);
-  EXPECT_TRUE(*r.limits.tip_speed_ok);
+  ASSERT_TRUE(r.checks.tip_speed_ratio);
+  EXPECT_TRUE(r.checks.holds(LimitKind::speed_limit));
   EXPECT_GT(dense, kCap * 0.99);  // the cap binds
 }
 
@@ -193,13 +194,13 @@ TEST(PaperRescale, KeepsTheLimitsAfterTheFitUnlessDisabled) {
   o.paper.enforce_limits = false;
   const Result exact = plan(circle_73(), o);
   ASSERT_EQ(exact.status.code, StatusCode::limits_exceeded) << exact.status.message;
-  EXPECT_EQ(exact.paper()->limit_rescale, 1.0);
+  EXPECT_EQ(exact.details_as<PaperDetails>()->limit_rescale, 1.0);
   o.paper.enforce_limits = true;
   const Result kept = plan(circle_73(), o);
   ASSERT_TRUE(kept.status.ok()) << kept.status.message;
-  EXPECT_GT(kept.paper()->limit_rescale, 1.0);
+  EXPECT_GT(kept.details_as<PaperDetails>()->limit_rescale, 1.0);
   const double ratio =
-      std::max(kept.limits.velocity_ratio.maxCoeff(), kept.limits.acceleration_ratio.maxCoeff());
+      std::max(kept.checks.velocity_ratio.maxCoeff(), kept.checks.acceleration_ratio.maxCoeff());
   EXPECT_NEAR(ratio, 1.0, 1e-9);
   for (const auto& s : sample(kept, kDenseRate)) {
     EXPECT_LE((s.dphi.cwiseAbs().array() / kept.problem.limits.velocity.array()).maxCoeff(),
@@ -215,7 +216,7 @@ TEST(PaperTfAuto, MeetsTheBindingLimitWithoutAProfile) {
   const Result r = plan(p);  // tf unset: auto
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const double ratio =
-      std::max(r.limits.velocity_ratio.maxCoeff(), r.limits.acceleration_ratio.maxCoeff());
+      std::max(r.checks.velocity_ratio.maxCoeff(), r.checks.acceleration_ratio.maxCoeff());
   EXPECT_NEAR(ratio, 1.0, 1e-6);
 }
 
@@ -225,7 +226,8 @@ TEST(PaperTipSpeedCap, IsTheThirdLinearFactor) {
   p.speed_limit = 0.1;
   const Result r = plan(p);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  EXPECT_EQ(r.paper()->linear.lambda, r.paper()->linear.lambda3);
+  EXPECT_EQ(r.details_as<PaperDetails>()->linear.lambda,
+            r.details_as<PaperDetails>()->linear.lambda3);
   EXPECT_NEAR(r.max_tip_speed(), 0.1, 1e-9);
 }
 

@@ -20,7 +20,7 @@ int main() {
   const twolink::Result result = twolink::plan(problem, options);
   std::printf("twolink %s: %s, duration %.3f s, error norm %.5f, limits %s\n", twolink::kVersion,
               std::string(result.status.name()).c_str(), result.duration,
-              result.knot_speed_error->error_norm, result.limits_ok() ? "hold" : "exceeded");
+              result.knot_speed_error->error_norm, result.checks.all_hold() ? "hold" : "exceeded");
   for (const auto& s : twolink::sample(result, 1.0))  // 1 Hz here; a controller runs at 100+
     std::printf("t %6.2f s  phi (%+.4f, %+.4f) rad  tau (%+8.3f, %+8.3f) N m\n", s.t, s.phi[0],
                 s.phi[1], s.tau[0], s.tau[1]);

@@ -18,12 +18,14 @@ os.makedirs(out_dir, exist_ok=True)
 config = twolink.paper_example(61)
 result = twolink.plan(config)
 summary = result.summary()
-print("status:", result.status.name, "| duration %.4f s | limits hold: %s" % (result.duration, result.limits_ok))
+print("status:", result.status.name, "| duration %.4f s | limits hold: %s" % (result.duration,
+                                                                            result.checks.all_hold()))
 print("final:", json.dumps({k: summary["final"][k] for k in ("tf", "max_velocity", "max_acceleration",
                                                              "error_norm", "max_torque")}, indent=2))
-fit = result.paper.speed_fit
-print("speed fit: best iteration %d of %d, error norm %.6f" % (fit.best_iteration, len(fit.history) - 1,
-                                                               fit.error_norm[fit.best_iteration]))
+fit = result.report()["summary"]["speed_fit"]  # the paper method's own report
+best = fit["best_iteration"]
+print("speed fit: best iteration %d of %d, error norm %.6f" % (best, len(fit["history"]) - 1,
+                                                               fit["history"][best]["error_norm"]))
 
 optimal = twolink.plan(config.problem, twolink.Method.optimal)
 print("optimal method on the same task: %.4f s" % optimal.duration)

@@ -27,10 +27,6 @@ struct ArmParams {
   double g = kUnset;    // [m/s^2] gravity, along -z (0 for a horizontal arm)
 };
 
-/// The paper's arm: 1.6 m links, centres of mass at their middles, 1 kg links,
-/// 1 kg at the elbow, a 4 kg payload, g = 9.81 m/s^2.
-ArmParams paper_arm();
-
 /// Which of the two inverse-kinematics solutions to take.
 enum class Elbow {
   positive,   // phi2 in [0, pi]: the equations as printed in the paper

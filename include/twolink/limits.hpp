@@ -21,9 +21,6 @@ struct JointLimits {
   std::optional<std::array<Vec2, 2>> position;
 };
 
-/// The paper's limits: VL = (0.35, 0.5) rad/s, AL = (0.4, 0.8) rad/s^2.
-JointLimits paper_limits();
-
 /// Throws InputError unless every given limit is finite and positive, and every
 /// position range finite with lower < upper.
 void validate(const JointLimits& limits);

@@ -14,6 +14,7 @@
 // grid points (see OptimalOptions::max_refinements).
 #pragma once
 
+#include <twolink/motion.hpp>
 #include <twolink/options.hpp>
 #include <twolink/speed_fit.hpp>
 #include <twolink/spline.hpp>
@@ -35,21 +36,6 @@ inline constexpr double kOptimalLimitTolerance = 1e-3;
 /// The tip speed counts as short of the profile where it is this far below it.
 inline constexpr double kProfileShortfallSpeed = 1e-3;  // [m/s]
 
-/// The time law on the grid. Between grid points the jerk of s is constant
-/// (zero for the bang-bang law of TOPP-RA: sddot constant, s(t) quadratic).
-struct TimeLaw {
-  std::vector<double> s;       // [m] grid, s[0] = 0, s.back() = path length parameter
-  std::vector<double> t;       // [s] time at each grid point, t[0] = 0
-  std::vector<double> sdot;    // [m/s] ds/dt at each grid point; 0 at both ends (rest)
-  std::vector<double> sddot;   // [m/s^2] at the start of stage i, [t_i, t_{i+1}]; one fewer than s
-  std::vector<double> sdddot;  // [m/s^3] on stage i; one fewer than s
-
-  struct Point {
-    double s, sdot, sddot, sdddot;
-  };
-  /// s and its derivatives at time t, clamped to the end states outside [0, t.back()].
-  Point at(double time) const;
-};
 /// The state at one grid time of the law. Not what a controller should be sent
 /// where the acceleration jumps: the ROS export (io/joint_trajectory.hpp) places
 /// its points so that quintic interpolation between them holds the plan.
@@ -87,12 +73,12 @@ struct ProfileShortfall {
 /// along the tip path. phi_j(s) are not-a-knot cubic splines (scipy's default), so
 /// phi_s never vanishes at the ends (a clamped spline's would, and the time law
 /// near a zero path speed is singular); rest at the ends is imposed by sdot = 0.
+/// The joint path phi(s) and the time law s(t) are the result's motion
+/// (Result::motion); these are what the method computed beside them.
 struct OptimalDetails {
   OptimalOptions options;
   std::vector<double> knot_s;          // [m] path parameter of each knot
-  std::array<CubicSpline, 2> path;     // phi_j(s) [rad]
   std::vector<std::size_t> knot_grid;  // grid index of each knot (knots are grid points)
-  TimeLaw law;
 
   // Tip arc length and path speed |J phi_s| at the grid points, for the profile.
   std::vector<double> arc_length;       // [m]
@@ -109,9 +95,6 @@ struct OptimalDetails {
   std::vector<Waypoint> waypoints;  // at every grid time
 
   std::optional<JerkSolveReport> jerk;  // present iff the problem has jerk limits
-
-  /// The profile's bound on the tip speed at path parameter s (needs a profile).
-  double profile_bound(const SpeedProfile& profile, double s) const;
 };
 
 }  // namespace twolink

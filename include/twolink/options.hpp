@@ -2,25 +2,16 @@
 // task itself (problem.hpp).
 #pragma once
 
+#include <twolink/method.hpp>
 #include <twolink/scaling.hpp>
 #include <twolink/speed_fit.hpp>
 
-#include <numbers>
+#include <any>
+#include <map>
 #include <optional>
-#include <string_view>
+#include <string>
 
 namespace twolink {
-
-/// Which planner turns a Problem into a Result.
-enum class Method {
-  paper,    // the paper's two phases: linear time scaling, then the speed fit
-  optimal,  // time-optimal along the fixed path (TOPP-RA), jerk-limited when
-            // limits.jerk is given
-};
-
-std::string_view to_string(Method method);
-/// "paper" or "optimal"; nullopt for anything else.
-std::optional<Method> method_from_string(std::string_view name);
 
 /// Options of the paper's method (docs/method.md sections 2-5).
 struct PaperOptions {
@@ -69,6 +60,9 @@ struct MethodOptions {
   Method method = Method::paper;
   PaperOptions paper;
   OptimalOptions optimal;
+  /// The options of methods registered beyond the built-in ones, by method name
+  /// (each method reads its own type back with std::any_cast).
+  std::map<std::string, std::any, std::less<>> more;
 };
 
 }  // namespace twolink

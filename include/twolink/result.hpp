@@ -1,114 +1,107 @@
-// One result vocabulary, whatever method computed it: the duration, the knot
-// times, the state at any time, the continuous maxima and the limit checks, the
-// status, and the method's own details.
+// One result, whatever method computed it: the motion (motion.hpp), the knot
+// times, the continuous maxima and how they compare with the limits, the status,
+// and the method's own details beside it (read with details_as<T>(); writers use the
+// method's report, method.hpp).
 #pragma once
 
-#include <twolink/optimal.hpp>
+#include <twolink/method.hpp>
+#include <twolink/motion.hpp>
 #include <twolink/options.hpp>
-#include <twolink/paper_method.hpp>
 #include <twolink/problem.hpp>
 #include <twolink/speed_fit.hpp>
 #include <twolink/status.hpp>
 
+#include <any>
 #include <optional>
 #include <span>
-#include <variant>
 #include <vector>
 
 namespace twolink {
 
-/// The joint state at one time.
-struct State {
-  Vec2 phi = Vec2::Zero();     // [rad]
-  Vec2 dphi = Vec2::Zero();    // [rad/s]
-  Vec2 ddphi = Vec2::Zero();   // [rad/s^2]
-  Vec2 dddphi = Vec2::Zero();  // [rad/s^3] jerk; where it jumps (at a knot of the
-                               // paper's splines, at a grid point of the optimal
-                               // law), the value just after
-};
-
-/// Largest absolute values over the continuous motion [rad/s, rad/s^2].
+/// Largest absolute values over the continuous motion.
 struct Maxima {
-  Vec2 velocity = Vec2::Zero();
-  Vec2 acceleration = Vec2::Zero();
+  Vec2 velocity = Vec2::Zero();      // [rad/s]
+  Vec2 acceleration = Vec2::Zero();  // [rad/s^2]
+  /// [N m] and [rad/s^3]: set by the planner when the problem limits them (a
+  /// bound from the method itself may be folded in); otherwise computed on
+  /// each call of Result::max_torque() / max_jerk().
+  std::optional<Vec2> torque;
+  std::optional<Vec2> jerk;
 };
 
-/// Which limits the motion holds (each within kLimitCheckTolerance, relative).
+/// The maxima against the limits, as ratios (max / limit, per joint). A ratio
+/// is present where its limit is; a limit holds while its ratio is at most
+/// 1 + tolerance. Whether the plan keeps them all is its status (ok or
+/// limits_exceeded): these say which and by how much.
 struct LimitChecks {
+  double tolerance = 0.0;                  // relative slack of the method's checks
   Vec2 velocity_ratio = Vec2::Zero();      // max |phi_j'| / VL_j
   Vec2 acceleration_ratio = Vec2::Zero();  // max |phi_j''| / AL_j
-  std::optional<Vec2> torque_ratio;        // max |tau_j| / TL_j, with torque limits
-  std::optional<Vec2> jerk_ratio;          // max |phi_j'''| / JL_j, with jerk limits
-  bool velocity_ok = false;
-  bool acceleration_ok = false;
-  std::optional<bool> torque_ok;          // with torque limits
-  std::optional<bool> jerk_ok;            // with jerk limits
-  std::optional<double> tip_speed_ratio;  // max tip speed / speed_limit, with a cap
-  std::optional<bool> tip_speed_ok;       // with a cap
-  bool all_ok() const {
-    return velocity_ok && acceleration_ok && torque_ok.value_or(true) && jerk_ok.value_or(true) &&
-           tip_speed_ok.value_or(true);
-  }
+  std::optional<Vec2> torque_ratio;        // max |tau_j| / TL_j
+  std::optional<Vec2> jerk_ratio;          // max |phi_j'''| / JL_j
+  std::optional<double> tip_speed_ratio;   // max tip speed / speed_limit
+
+  /// Whether the limit of this kind holds (true for a kind without a ratio).
+  bool holds(LimitKind kind) const;
+  bool all_hold() const;
 };
 
 class Result {
  public:
   Method method = Method::paper;
+  MethodOptions options;  // the options it was planned with
   Status status;
-  Problem problem;
+  Problem problem;                 // the problem as planned (knots refined, profile by knot)
+  Motion motion;                   // empty when nothing was planned
   std::vector<Vec2> knot_angles;   // IK of the knots [rad], unwrapped
-  double duration = 0.0;           // [s]; 0 when status is infeasible
+  double duration = 0.0;           // [s]; 0 when nothing was planned
   std::vector<double> knot_times;  // [s] when the tip passes each knot, from 0
   Maxima maxima;
-  LimitChecks limits;
-  /// Tip speed against the profile at the knots (method.md section 5); present
-  /// iff the problem has a profile.
+  LimitChecks checks;
+  /// Tip speed against the profile at the knots; present iff the problem has a profile.
   std::optional<KnotSpeedError> knot_speed_error;
-  std::variant<PaperDetails, OptimalDetails> details;
-  /// [m] largest distance of the planned tip path from problem.geometry, over
+  /// [m] largest distance of the planned tip path from problem.geometry over
   /// the continuous motion (never below a dense sampling's); nullopt without a
   /// geometry (plain knots: no exact path to measure against).
   std::optional<double> max_path_deviation;
   /// Rounds of "plan, measure, insert knots" the geometry needed (0: none).
   int path_refinements = 0;
+  /// What the method computed beyond the common result (PaperDetails for the
+  /// paper's method, OptimalDetails for the optimal one): details<T>().
+  std::any details;
 
-  bool limits_ok() const { return limits.all_ok(); }
-  /// The method's own part; nullptr for the other method.
-  const PaperDetails* paper() const { return std::get_if<PaperDetails>(&details); }
-  const OptimalDetails* optimal() const { return std::get_if<OptimalDetails>(&details); }
+  bool has_motion() const { return !motion.empty(); }
+  /// The method's own details, or nullptr when they are of another type.
+  template <class T>
+  const T* details_as() const {
+    return std::any_cast<T>(&details);
+  }
 
-  /// The state at time t [s]: the motion on [0, duration] (at a break, the piece
-  /// that starts there; at duration, the last piece's end). Before 0 and after
-  /// duration it is the end position held at rest (zero velocity, acceleration
-  /// and jerk). Allocates nothing, so a control loop may call it every cycle.
-  void at_time(double t, State& out) const;
-  State state(double t) const;
+  /// The state at time t [s] (Motion::at_time): no allocation, NaN in gives NaN out.
+  void at_time(double t, JointState& out) const { motion.at_time(t, out); }
+  /// The same; throws InputError for a NaN t.
+  JointState state(double t) const;
   Vec2 torque(double t) const;       // [N m] tau = M(phi) phi'' + Q(phi, phi')
   Vec2 tip(double t) const;          // (y, z) [m]
   double tip_speed(double t) const;  // [m/s]
-  /// The profile speed at time t [m/s]; nullopt without a profile.
+  /// The profile speed at time t [m/s], as the method follows it; nullopt
+  /// without a profile or a motion.
   std::optional<double> profile_speed(double t) const;
 
-  /// Times where the motion's pieces join (a derivative may jump there), from 0
-  /// to duration: the knot times (paper) or the grid times (optimal).
-  std::span<const double> breaks() const;
+  /// Times where the motion's pieces join (a derivative may jump there).
+  std::span<const double> breaks() const { return motion.breaks(); }
   /// max |tau_j| over the continuous motion and the rest states before and after
   /// it [N m], by sampling each piece and refining every local peak: O(pieces).
-  /// Stored when the problem has torque limits, computed on each call otherwise.
   Vec2 max_torque() const;
-  /// max tip speed over the continuous motion [m/s], by sampling each piece and
-  /// refining every local peak, widened so that a dense sampling never finds more.
+  /// max tip speed over the continuous motion [m/s], refined and widened so that
+  /// a dense sampling never finds more.
   double max_tip_speed() const;
   /// max |phi_j'''| over the motion, both sides of every break [rad/s^3].
-  /// Stored when the problem has jerk limits, computed on each call otherwise.
   Vec2 max_jerk() const;
-
-  // Internal: set by the planners.
-  std::optional<Vec2> stored_max_torque;
-  std::optional<Vec2> stored_max_jerk;
 };
 
-/// One controller-rate sample of a result.
+/// One controller-rate sample of a result: the joint state, the tip, its speed
+/// and the joint torques.
 struct Sample {
   double t;                             // [s]
   Vec2 phi;                             // [rad]

@@ -109,7 +109,7 @@ def test_summary_sample_and_joint_trajectory_equal_the_cli(index, tmp_path, sour
     cfg, out = cli_plan(run_cli, tmp_path, text + "joints: [shoulder, elbow]\n", name, "--ros")
     result = twolink.plan(twolink.load_config(str(cfg)))
     assert result.status.ok
-    assert result.limits_ok
+    assert result.checks.all_hold()
     # summary.json: the same dict, floats exactly equal.
     with open(out / "summary.json") as f:
         assert result.summary() == json.load(f)
@@ -168,7 +168,8 @@ def test_plan_problem_and_options():
     b = twolink.plan(c.problem, c.method)
     assert a.duration == b.duration
     o = twolink.plan(c.problem, twolink.Method.optimal)
-    assert o.method == twolink.Method.optimal and o.optimal is not None and o.paper is None
+    assert o.method == twolink.Method.optimal and o.method.name == "optimal"
+    assert o.report()["summary"]["optimal"]["grid_points"] == o.law.t.shape[0]
     p = twolink.paper_problem(c.problem.knots)
     assert p.arm.l1 == 1.6 and p.profile is None
     r = twolink.plan(p)
@@ -187,15 +188,19 @@ def test_result_vocabulary():
     assert r.torque(np.array([0.0, 1.0])).shape == (2, 2)
     assert r.tip_speed(np.array([0.0, 1.0])).shape == (2,)
     assert r.profile_speed(0.0) == 0.0
-    fit = r.paper.speed_fit
-    assert fit.error_norm.shape == (31,) and fit.best_iteration == 30
-    assert fit.knot_times(fit.best_iteration).shape == (61,)
-    assert r.paper.linear.lambda_ > 1.0
+    report = r.report()
+    fit = report["summary"]["speed_fit"]
+    assert len(fit["history"]) == 31 and fit["best_iteration"] == 30
+    assert report["summary"]["linear_scaling"]["lambda"] > 1.0
+    assert report["tables"]["iterations.csv"]["rows"].shape == (31, 4)
+    assert report["lines"][0].startswith("twolink plan: 61 knots")
+    assert report["summary"] == {k: v for k, v in r.summary().items() if k in report["summary"]}
     assert r.maxima.velocity[0] <= 0.35 * (1 + 1e-9)
-    assert r.limits.velocity_ok and r.limits.torque_ok is None
+    assert r.checks.holds(twolink.LimitKind.velocity) and r.checks.torque_ratio is None
+    assert r.law.sdot.tolist() == [1.0] * 61  # the paper's motion is already in time
     assert r.knot_speed_error.error.shape == (61,)
     o = twolink.plan(r.problem, twolink.Method.optimal)
-    law = o.optimal.law
+    law = o.law
     assert law.t[0] == 0.0 and law.t[-1] == o.duration and law.sddot.shape == (law.t.shape[0] - 1,)
 
 
@@ -252,7 +257,7 @@ def test_import_without_numpy(tmp_path):
     env["PYTHONPATH"] = os.pathsep.join([str(tmp_path), env.get("PYTHONPATH", "")])
     code = ("import twolink\n"
             "r = twolink.plan(twolink.paper_example(61))\n"
-            "print(r.duration, r.limits_ok, len(r.summary()))\n")
+            "print(r.duration, r.status.ok, len(r.summary()))\n")
     proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.startswith("31.9")

@@ -5,7 +5,8 @@ The C++ library's vocabulary with numpy arrays in and out (SI units, radians):
     import twolink
     config = twolink.load_config("data/paper-61.yaml")   # or YAML text
     result = twolink.plan(config)                          # the configuration's method
-    result.duration, result.limits_ok
+    result.duration, result.status.ok, result.checks.velocity_ratio
+    result.report()           # the method's own report (lambdas, speed fit, grid) as a dict
     result.summary()          # == the CLI's summary.json, as a dict
     result.sample(100.0)      # == trajectory.csv, as a dict of 1-D arrays
     result.joint_trajectory() # ROS 2 trajectory_msgs/msg/JointTrajectory as a dict
@@ -26,29 +27,26 @@ from ._twolink import (  # noqa: F401
     JointLimits,
     KnotSpeedError,
     LimitChecks,
-    LinearScaling,
+    LimitKind,
     LinearScalingVariant,
     Maxima,
     Method,
     MethodOptions,
-    OptimalDetails,
     OptimalOptions,
     OutputOptions,
-    PaperDetails,
     PaperOptions,
     Problem,
-    ProfileShortfall,
     Result,
     SpeedFitIteration,
     SpeedFitOptions,
     SpeedFitResult,
     SpeedProfile,
-    State,
+    JointState,
     Status,
     StatusCode,
     TimeLaw,
-    TrajectoryPeaks,
     joint_trajectory_points_check,
+    methods,
     paper_arm,
     paper_example,
     paper_example_yaml,
@@ -61,14 +59,13 @@ from ._twolink import (  # noqa: F401
 from ._twolink import _load_config_file
 
 __all__ = [
-    "ArmParams", "Config", "Elbow", "InputError", "JointLimits", "KnotSpeedError",
-    "LimitChecks", "LinearScaling", "LinearScalingVariant", "Maxima", "Method",
-    "MethodOptions", "OptimalDetails", "OptimalOptions", "OutputOptions", "PaperDetails",
-    "PaperOptions", "Problem", "ProfileShortfall", "Result", "SpeedFitIteration",
-    "SpeedFitOptions", "SpeedFitResult", "SpeedProfile", "State", "Status", "StatusCode",
-    "TimeLaw", "TrajectoryPeaks", "joint_trajectory_points_check", "load_config",
-    "paper_arm", "paper_example", "paper_example_yaml", "paper_limits", "paper_problem",
-    "parse_config", "plan", "plan_many", "__version__",
+    "ArmParams", "Config", "Elbow", "InputError", "JointLimits", "JointState", "KnotSpeedError",
+    "LimitChecks", "LimitKind", "LinearScalingVariant", "Maxima", "Method", "MethodOptions",
+    "OptimalOptions", "OutputOptions", "PaperOptions", "Problem", "Result", "SpeedFitIteration",
+    "SpeedFitOptions", "SpeedFitResult", "SpeedProfile", "Status", "StatusCode", "TimeLaw",
+    "joint_trajectory_points_check", "load_config", "methods", "paper_arm", "paper_example",
+    "paper_example_yaml", "paper_limits", "paper_problem", "parse_config", "plan", "plan_many",
+    "__version__",
 ]
 
 

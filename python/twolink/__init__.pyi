@@ -145,7 +145,7 @@ class Status:
     @property
     def name(self) -> str: ...
 
-class State:
+class JointState:
     @property
     def phi(self) -> Array: ...
     @property
@@ -262,7 +262,7 @@ class Result:
     joint_names: List[str]
     breaks: Array
     @overload
-    def state(self, t: float) -> State: ...
+    def state(self, t: float) -> JointState: ...
     @overload
     def state(self, times: npt.ArrayLike) -> Dict[str, Array]: ...
     @overload

@@ -23,7 +23,7 @@ constexpr int kProfileSamples = 4;
 
 // The knot speed error and the stretches short of the profile, from the tip
 // speed at the grid points and kProfileSamples - 1 interior times per stage.
-void report_jerk_profile(const Problem& problem, const jerk::Grid& grid, OptimalDetails& plan,
+void report_jerk_profile(const Problem& problem, const jerk::Grid& grid, OptimalSolution& plan,
                          Result& result) {
   const SpeedProfile& profile = *problem.profile;
   const auto& law = plan.law;
@@ -69,10 +69,10 @@ void report_jerk_profile(const Problem& problem, const jerk::Grid& grid, Optimal
 }  // namespace
 
 JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions& options,
-                                   OptimalDetails& plan, Result& result) {
+                                   OptimalSolution& plan, Result& result) {
   const ArmParams& arm = problem.arm;
   // The profile bound as a function of s, through the jerk-free grid's arc length.
-  OptimalDetails base;
+  OptimalSolution base;
   base.law.s = plan.law.s;
   base.arc_length = plan.arc_length;
   base.path_speed = plan.path_speed;

@@ -7,6 +7,8 @@
 #include <twolink/problem.hpp>
 #include <twolink/result.hpp>
 
+#include "optimal/solution.hpp"
+
 namespace twolink::detail {
 
 /// Maxima the solver's own continuous check found per stage, to be combined
@@ -22,6 +24,6 @@ struct JerkStageMaxima {
 /// InputError for a jerk limit too small to plan with, Infeasible when the
 /// solver returns no law at all.
 JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions& options,
-                                   OptimalDetails& plan, Result& result);
+                                   OptimalSolution& plan, Result& result);
 
 }  // namespace twolink::detail

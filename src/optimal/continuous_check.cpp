@@ -128,8 +128,8 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
     }
     const bool from_or_to_rest = x0 <= 0.0 || ws.x[i + 1] <= 0.0;
     for (int q = 0; from_or_to_rest && q <= kStageChecks; ++q) {
-      const auto k = static_cast<std::size_t>(q);
-      if ((q > 0 && e[k] < e[k - 1]) || (q < kStageChecks && e[k] < e[k + 1])) continue;
+      const auto at = [&](std::size_t k) { return e[k]; };
+      if (!is_sampled_peak(at, static_cast<std::size_t>(q), e.size())) continue;
       const double lo = static_cast<double>(std::max(q - 1, 0)) / kStageChecks;
       const double hi = static_cast<double>(std::min(q + 1, kStageChecks)) / kStageChecks;
       const auto [speed, bound] = speed_and_bound(bracket_peak(excess, lo, hi, kExcessBits).at);

@@ -25,26 +25,6 @@
 
 namespace twolink {
 
-void validate(const OptimalOptions& options) {
-  if (options.min_stages < 1)
-    throw InputError("optimal.min_stages must be at least 1, got " +
-                     std::to_string(options.min_stages));
-  if (options.refine_factor < 1)
-    throw InputError("optimal.refine_factor must be at least 1, got " +
-                     std::to_string(options.refine_factor));
-  if (options.min_stages > kMaxOptimalStages)
-    throw InputError("optimal.min_stages must be at most " + std::to_string(kMaxOptimalStages) +
-                     ", got " + std::to_string(options.min_stages));
-  if (static_cast<double>(options.min_stages) * options.refine_factor > kMaxRefinedStages)
-    throw InputError(
-        "optimal.min_stages x optimal.refine_factor = " + std::to_string(options.min_stages) +
-        " x " + std::to_string(options.refine_factor) + " must be at most " +
-        detail::num(kMaxRefinedStages) + " (the finest grid a refinement may build)");
-  if (options.max_refinements < 0)
-    throw InputError("optimal.max_refinements must be non-negative, got " +
-                     std::to_string(options.max_refinements));
-}
-
 namespace detail {
 
 namespace {
@@ -65,7 +45,7 @@ void check_rest(const Problem& input, const Vec2& phi, std::size_t knot) {
 }
 
 void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalWorkspace& ws,
-                   Result& result, OptimalDetails& plan) {
+                   Result& result, OptimalSolution& plan) {
   const auto& arm = input.arm;
   const std::size_t n_knots = input.knots.size();
   plan.options = options;
@@ -139,17 +119,17 @@ void nothing_planned(const Problem& problem, const OptimalOptions& options, Stat
 
 }  // namespace
 
-void plan_optimal(const Problem& problem, const OptimalOptions& options, PlannerWorkspace& ws,
+void plan_optimal(const Problem& problem, const OptimalOptions& options, OptimalMethodWorkspace& ws,
                   Result& result) {
   validate(options);
   result = Result{};
   result.method = Method::optimal;
   result.problem = problem;
-  OptimalDetails details;
+  OptimalSolution solution;
   std::optional<JerkStageMaxima> jerk_maxima;
   try {
-    solve_optimal(problem, options, ws.optimal, result, details);
-    if (problem.limits.jerk) jerk_maxima = solve_jerk_limited(problem, options, details, result);
+    solve_optimal(problem, options, ws.optimal, result, solution);
+    if (problem.limits.jerk) jerk_maxima = solve_jerk_limited(problem, options, solution, result);
   } catch (const Infeasible& e) {
     nothing_planned(problem, options, {StatusCode::infeasible, e.message}, result);
     return;
@@ -157,15 +137,17 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Planner
     nothing_planned(problem, options, {StatusCode::not_converged, e.message}, result);
     return;
   }
-  result.details = std::move(details);
+  result.motion.path = std::move(solution.path);
+  result.motion.law = std::move(solution.law);
+  const std::optional<JerkSolveReport> jerk = solution.jerk;
+  result.details = static_cast<OptimalDetails&&>(std::move(solution));
   if (jerk_maxima) {
     // The solver's stage maxima and the Result's sampled and refined ones: the larger.
-    result.stored_max_jerk = result.max_jerk().cwiseMax(jerk_maxima->jerk);
+    result.maxima.jerk = result.max_jerk().cwiseMax(jerk_maxima->jerk);
     if (problem.limits.torque)
-      result.stored_max_torque = result.max_torque().cwiseMax(jerk_maxima->torque);
+      result.maxima.torque = result.max_torque().cwiseMax(jerk_maxima->torque);
   }
   finish_limit_checks(result, kOptimalLimitTolerance);
-  const auto& jerk = result.optimal()->jerk;
   if (jerk && !jerk->converged) {
     std::string message = "jerk-limited solve not converged: " + jerk->solver_message;
     if (!result.status.ok()) message += "; " + result.status.message;

@@ -11,7 +11,7 @@
 namespace twolink::detail {
 
 void report_profile(const StageConstraints& stages, const OptimalWorkspace& ws,
-                    OptimalDetails& plan, Result& result) {
+                    OptimalSolution& plan, Result& result) {
   const auto& profile = stages.profile();
   if (!profile) return;
   const std::size_t n = stages.stages();
@@ -57,6 +57,42 @@ void report_profile(const StageConstraints& stages, const OptimalWorkspace& ws,
       open.reset();
     }
   }
+}
+
+}  // namespace twolink::detail
+
+namespace twolink::detail {
+
+double OptimalSolution::profile_bound(const SpeedProfile& profile, double s) const {
+  return detail::profile_bound(law.s, *this, profile, s);
+}
+
+double profile_bound(std::span<const double> grid_s, const OptimalDetails& details,
+                     const SpeedProfile& profile, double s) {
+  const auto& arc_length = details.arc_length;
+  const auto& path_speed = details.path_speed;
+  const auto& knot_arc_length = details.knot_arc_length;
+  // Tip arc length at s: cubic Hermite on the grid (d sigma / ds = path speed).
+  const double sc = std::clamp(s, grid_s.front(), grid_s.back());
+  const auto it = std::upper_bound(grid_s.begin() + 1, grid_s.end() - 1, sc);
+  const auto i = static_cast<std::size_t>(it - (grid_s.begin() + 1));
+  const double h = grid_s[i + 1] - grid_s[i], r = (sc - grid_s[i]) / h;
+  const double h00 = (1.0 + 2.0 * r) * (1.0 - r) * (1.0 - r), h10 = r * (1.0 - r) * (1.0 - r);
+  const double h01 = r * r * (3.0 - 2.0 * r), h11 = r * r * (r - 1.0);
+  const double sigma = h00 * arc_length[i] + h10 * h * path_speed[i] + h01 * arc_length[i + 1] +
+                       h11 * h * path_speed[i + 1];
+  // The squared profile speed is linear in arc length between breakpoints.
+  const auto& bp = profile.breakpoints;
+  const auto sigma_of = [&](const ProfileBreakpoint& b) {
+    return knot_arc_length[static_cast<std::size_t>(b.knot - 1)];
+  };
+  if (sigma <= sigma_of(bp.front())) return bp.front().speed;
+  if (sigma >= sigma_of(bp.back())) return bp.back().speed;
+  const auto k = std::upper_bound(bp.begin(), bp.end(), sigma,
+                                  [&](double value, const auto& b) { return value < sigma_of(b); });
+  const auto& b0 = *(k - 1);
+  const double w = (sigma - sigma_of(b0)) / (sigma_of(*k) - sigma_of(b0));
+  return std::sqrt((1.0 - w) * b0.speed * b0.speed + w * k->speed * k->speed);
 }
 
 }  // namespace twolink::detail

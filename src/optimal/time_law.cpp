@@ -7,7 +7,7 @@
 namespace twolink::detail {
 
 void build_time_law(const StageConstraints& stages, const OptimalWorkspace& ws,
-                    OptimalDetails& plan, Result& result) {
+                    OptimalSolution& plan, Result& result) {
   const std::size_t n = stages.stages();
   const std::size_t n_knots = plan.knot_s.size();
   auto& law = plan.law;
@@ -42,7 +42,7 @@ void build_time_law(const StageConstraints& stages, const OptimalWorkspace& ws,
 }
 
 void build_waypoints(const StageConstraints& stages, const OptimalWorkspace& ws,
-                     OptimalDetails& plan) {
+                     OptimalSolution& plan) {
   const std::size_t n = stages.stages();
   const auto& law = plan.law;
   const auto& u = ws.u;

@@ -41,7 +41,7 @@ inline std::vector<double> times_at_rate(double duration, double rate) {
 template <class Each>
 DenseMaxima dense_maxima(const Result& r, const std::vector<double>& times, Each&& each) {
   DenseMaxima d;
-  State s;
+  JointState s;
   for (std::size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
     r.at_time(t, s);
@@ -56,7 +56,7 @@ DenseMaxima dense_maxima(const Result& r, const std::vector<double>& times, Each
 }
 
 inline DenseMaxima dense_maxima(const Result& r, const std::vector<double>& times) {
-  return dense_maxima(r, times, [](std::size_t, double, const State&) {});
+  return dense_maxima(r, times, [](std::size_t, double, const JointState&) {});
 }
 
 }  // namespace twolink::test

@@ -5,6 +5,7 @@
 #include "random.hpp"
 
 #include <twolink/dynamics.hpp>
+#include <twolink/paper_arm.hpp>
 
 #include <gtest/gtest.h>
 

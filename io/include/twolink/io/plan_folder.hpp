@@ -1,9 +1,8 @@
-// The plan folder, defined once: the name and columns of every file, and which
-// files a result of each method has. The writer (plan_writer), the reader
-// (plan_folder_reader) and the tests all use these.
+// The plan folder, defined once: the name and columns of every file. The writer
+// (plan_writer), the reader (plan_folder_reader) and the tests all use these.
+// Which files a folder holds beyond the common ones is the method's report
+// (its tables), listed in summary.json's "files".
 #pragma once
-
-#include <twolink/options.hpp>
 
 #include <array>
 #include <string_view>
@@ -40,11 +39,8 @@ inline constexpr std::string_view kMarker = ".twolink-plan";
 /// Version of plan.json's layout ("figure_data_version").
 inline constexpr int kFigureDataVersion = 2;
 
-/// The files a plan folder of `method` holds (figures/ aside), in writing order.
-inline std::vector<File> files_of(Method method) {
-  if (method == Method::paper)
-    return {kSummary,           kPlan,           kTrajectory, kKnots, kIterations,
-            kInitialTrajectory, kIterationKnots, kWaypoints};
+/// The files every plan folder holds, whatever the method.
+inline std::vector<File> common_files() {
   return {kSummary, kPlan, kTrajectory, kKnots, kWaypoints};
 }
 

@@ -1,12 +1,10 @@
 // Reading a plan folder back: the files plan_folder.hpp defines, checked. The
-// method is read from summary.json, and the folder must hold exactly that
-// method's files (plan_folder::files_of), each with its header; a file of the
-// other method is never read. The figures and report.md draw from this alone.
+// folder must hold every file summary.json lists ("files": the common ones and
+// the method's report tables), each with its header; the method's own stages
+// are read where it has them. The figures and report.md draw from this alone.
 #pragma once
 
 #include <twolink/io/csv.hpp>
-
-#include <twolink/options.hpp>
 
 #include <array>
 #include <filesystem>
@@ -25,17 +23,16 @@ struct ProfileBreakpoint {
 /// Everything read from a plan folder.
 struct PlanFolder {
   std::filesystem::path dir;
-  Method method = Method::paper;
+  std::string method;           // the method's name, as summary.json gives it
   std::string twolink_version;  // of the twolink that wrote it
 
   CsvColumns trajectory;  // trajectory.csv
   CsvColumns knots;       // knots.csv
-  // The paper's method only (nullopt for optimal): its stages before the final motion.
+  // A method's stages before the final motion, where it has them (the paper's).
   std::optional<CsvColumns> initial;          // initial_trajectory.csv
   std::optional<CsvColumns> iterations;       // iterations.csv
   std::optional<CsvColumns> iteration_knots;  // iteration_knots.csv
-  // The optimal method only.
-  std::optional<CsvColumns> waypoints;  // waypoints.csv
+  std::optional<CsvColumns> waypoints;        // waypoints.csv (absent in folders of 0.1.0)
 
   double l1 = 0.0, l2 = 0.0;  // [m]
   std::size_t knot_count = 0;
@@ -52,6 +49,7 @@ struct PlanFolder {
   int best_iteration = -1;  // -1 without a speed fit
 
   bool has_speed_fit() const { return best_iteration >= 0; }
+  std::string final_label = "final";  // plan.json final_label: the name of the plan's curve
   /// The key of the plan's own curve: "final" (paper) or "time-optimal".
   std::string final_name() const;
 };

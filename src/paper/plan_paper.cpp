@@ -11,16 +11,6 @@
 
 namespace twolink {
 
-void validate(const PaperOptions& options) {
-  // A tf so small or so large that the knot intervals underflow or overflow
-  // would otherwise surface as a spline message that does not name tf.
-  if (options.tf) {
-    detail::require_positive("tf", *options.tf);
-    detail::require_in_range("tf", *options.tf, kMinTf, kMaxTf, "s");
-  }
-  validate(options.speed_fit);
-}
-
 namespace detail {
 
 namespace {
@@ -58,7 +48,7 @@ double rescale_factor(const TrajectoryPeaks& peaks, const Problem& problem,
 
 }  // namespace
 
-void plan_paper(const Problem& problem, const PaperOptions& options, PlannerWorkspace& ws,
+void plan_paper(const Problem& problem, const PaperOptions& options, PaperWorkspace& ws,
                 Result& result) {
   validate(options);
   // Before any work: a history too large for memory is an error, not a bad_alloc.
@@ -139,7 +129,8 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PlannerWork
   result.knot_times.resize(times.size());
   for (std::size_t i = 0; i < times.size(); ++i) result.knot_times[i] = times[i] - times.front();
   result.duration = d.final.duration();
-  result.maxima = {d.final_peaks.max_velocity, d.final_peaks.max_acceleration};
+  result.maxima = {d.final_peaks.max_velocity, d.final_peaks.max_acceleration, {}, {}};
+  result.motion = Motion::in_time({d.final.joint(0), d.final.joint(1)});
   result.details = std::move(d);
   finish_limit_checks(result, kLimitCheckTolerance);
 }
