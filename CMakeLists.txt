@@ -152,6 +152,23 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
   file(READ data/paper-121.yaml TWOLINK_PAPER_121_YAML)
   configure_file(io/paper_example_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/paper_example_data.cpp @ONLY)
 
+  # The viewer page (viewer/): assembled and embedded at build time, again whenever one
+  # of its files changes. Every file page.html includes must be listed here.
+  set(TWOLINK_VIEWER_FILES page.html viewer.css js/data.js js/plane.js js/plots.js js/main.js
+      vendor/uplot/uPlot.iife.min.js vendor/uplot/uPlot.min.css)
+  list(TRANSFORM TWOLINK_VIEWER_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/
+       OUTPUT_VARIABLE TWOLINK_VIEWER_PATHS)
+  add_custom_command(
+    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp
+    COMMAND ${CMAKE_COMMAND} -DVIEWER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/viewer
+            "-DFILES=${TWOLINK_VIEWER_FILES}"
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp
+            -DPAGE_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_template.html
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_viewer.cmake
+    DEPENDS ${TWOLINK_VIEWER_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_viewer.cmake
+    COMMENT "Embedding the viewer page (viewer/)"
+    VERBATIM)
+
   add_library(twolink_io STATIC
     io/config.cpp
     io/config_path.cpp
@@ -169,7 +186,9 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
     io/figures_motion.cpp
     io/paper_report.cpp
     io/figure_data.cpp
-    ${CMAKE_CURRENT_BINARY_DIR}/paper_example_data.cpp)
+    io/viewer.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/paper_example_data.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp)
   target_include_directories(twolink_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
   target_link_libraries(twolink_io PUBLIC twolink::twolink PRIVATE ${TWOLINK_YAML_TARGET}
                         nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,6 +1,7 @@
 // The `twolink` command-line tool: subcommands only, no maths.
 //   twolink plan CONFIG.yaml -o DIR    plan and write the plan folder
 //   twolink paper [-o DIR]             the paper's example, N = 61 and 121
+//   twolink view DIR [-o FILE]         the plan folder's interactive page, viewer.html
 // Exit codes: 0 success, 2 invalid input, 3 a plan that exceeds a limit (written),
 // 4 limits that admit no motion (nothing written), 1 anything else.
 #include <twolink/io/atomic_dir.hpp>
@@ -12,6 +13,7 @@
 #include <twolink/io/paper_report.hpp>
 #include <twolink/io/plan_folder.hpp>
 #include <twolink/io/plan_writer.hpp>
+#include <twolink/io/viewer.hpp>
 #include "report.hpp"
 
 #include <twolink/twolink.hpp>
@@ -58,6 +60,7 @@ struct PlanCommand {
   bool json = false;                   // summary.json to standard output, no folder
   std::vector<std::string> overrides;  // --set KEY=VALUE
   bool ros = false;                    // also joint_trajectory.yaml
+  bool view = false;                   // also viewer.html
 };
 
 // The flags are checked here, not by CLI11, so their messages read like the
@@ -77,6 +80,7 @@ int run_plan(const PlanCommand& cmd) {
     throw InputError("plan: --output DIR is required (the plan folder to write), unless --json "
                      "prints the summary alone");
   if (cmd.json && cmd.plot) throw InputError("--plot needs a plan folder (-o DIR), not --json");
+  if (cmd.json && cmd.view) throw InputError("--view needs a plan folder (-o DIR), not --json");
   io::Config config = io::load_config_file(cmd.config, cmd.overrides);
   if (cmd.rate) config.output.rate = *cmd.rate;
   if (cmd.iterations) config.method.paper.speed_fit.iterations = *cmd.iterations;
@@ -112,6 +116,9 @@ int run_plan(const PlanCommand& cmd) {
       io::write_text(dir / io::plan_folder::kJointTrajectory.name,
                      io::joint_trajectory_yaml(result, config.joints));
     if (cmd.plot) io::plot_plan_folder(dir);
+    // Named after the folder it becomes, not the temporary it is written in.
+    if (cmd.view)
+      io::write_viewer(dir, dir / io::plan_folder::kViewer.name, io::viewer_title(cmd.output));
   });
   if (!cmd.quiet) {
     app::print_plan_summary(stdout, result);
@@ -119,6 +126,7 @@ int run_plan(const PlanCommand& cmd) {
     for (const auto& f : io::plan_folder::files_of(result.method))
       files += (files.empty() ? "" : ",") + std::string(f.name);
     if (cmd.ros) files += "," + std::string(io::plan_folder::kJointTrajectory.name);
+    if (cmd.view) files += "," + std::string(io::plan_folder::kViewer.name);
     std::printf("  wrote %s/{%s}%s\n", cmd.output.c_str(), files.c_str(),
                 cmd.plot ? " and figures/" : "");
   }
@@ -133,6 +141,13 @@ int run_plot(const std::string& dir) {
   for (const auto& w : result.warnings) std::fprintf(stderr, "gnuplot: %s", w.c_str());
   for (const auto& s : result.skipped) std::printf("  skipped %s\n", s.c_str());
   std::printf("wrote %s/figures (%zu files)\n", dir.c_str(), result.files.size());
+  return kExitOk;
+}
+
+int run_view(const std::string& dir, const std::string& output) {
+  const auto file = io::write_viewer(
+      dir, output.empty() ? std::nullopt : std::optional<std::filesystem::path>(output));
+  std::printf("wrote %s\n", file.string().c_str());
   return kExitOk;
 }
 
@@ -219,11 +234,20 @@ int main(int argc, char** argv) {
       "Also write OUTPUT/joint_trajectory.yaml (ROS 2 trajectory_msgs/msg/JointTrajectory)");
   plan->add_flag("--plot", plan_cmd.plot,
                  "Also draw the figures into OUTPUT/figures (needs gnuplot-nox)");
+  plan->add_flag("--view", plan_cmd.view,
+                 "Also write OUTPUT/viewer.html, the interactive page (see twolink view)");
 
   std::string plot_dir;
   auto* plot = app.add_subcommand(
       "plot", "Draw the figures of a plan folder into DIR/figures (needs gnuplot-nox)");
   plot->add_option("dir", plot_dir, "Plan folder written by twolink plan")->required();
+
+  std::string view_dir;
+  std::string view_output;
+  auto* view = app.add_subcommand(
+      "view", "Write DIR/viewer.html: one self-contained page that plays the plan in a browser");
+  view->add_option("dir", view_dir, "Plan folder written by twolink plan")->required();
+  view->add_option("-o,--output", view_output, "Write the page here instead of DIR/viewer.html");
 
   std::string paper_output;
   auto* paper = app.add_subcommand("paper", "Run the paper's example (N = 61 and 121, built in)");
@@ -245,6 +269,7 @@ int main(int argc, char** argv) {
   try {
     if (plan->parsed()) return run_plan(plan_cmd);
     if (plot->parsed()) return run_plot(plot_dir);
+    if (view->parsed()) return run_view(view_dir, view_output);
     return run_paper(paper_output, paper_no_plot);
   } catch (const twolink::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

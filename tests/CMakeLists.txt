@@ -68,6 +68,11 @@ if(TWOLINK_BUILD_APP)
   target_compile_definitions(test_plot PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
   add_dependencies(test_plot twolink_cli)
 
+  twolink_add_test(test_viewer)
+  target_link_libraries(test_viewer PRIVATE twolink_io nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_viewer PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
+  add_dependencies(test_viewer twolink_cli)
+
   twolink_add_test(test_plot_paper)
   target_link_libraries(test_plot_paper PRIVATE twolink_io nlohmann_json::nlohmann_json)
   target_compile_definitions(test_plot_paper PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")

@@ -33,6 +33,12 @@ inline constexpr File kIterationKnots{"iteration_knots.csv",
 inline constexpr File kWaypoints{"waypoints.csv", "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2"};
 // With `plan --ros` only: trajectory_msgs/msg/JointTrajectory.
 inline constexpr File kJointTrajectory{"joint_trajectory.yaml", ""};
+// With `plan --view` or `twolink view`: the interactive page (io/viewer.hpp).
+inline constexpr File kViewer{"viewer.html", ""};
+
+/// The files twolink adds to a plan folder only when asked (figures/ aside): they
+/// are twolink's own as much as those of files_of.
+inline std::vector<File> optional_files() { return {kJointTrajectory, kViewer}; }
 
 /// Marks a folder as twolink's own, so that a later run may replace it.
 inline constexpr std::string_view kMarker = ".twolink-plan";

@@ -1,0 +1,183 @@
+// The page: reads the embedded plan, builds the plane and the plots, runs the
+// controls (play/pause, slider, speed, frame step, keys) and exposes the test
+// interface window.twolink = {duration, sampleCount, seek(t), state()}.
+"use strict";
+
+(() => {
+  const data = JSON.parse(document.getElementById("twolink-data").textContent);
+  const samples = TwolinkData.decodeTable(data.samples);
+  const count = samples.t.length;
+  const duration = data.duration;
+  const speeds = [0.1, 0.25, 0.5, 1, 2, 5, 10];
+
+  // A simulated run, drawn as a ghost arm with its own tip path.
+  let simulation = null;
+  if (data.simulation) {
+    simulation = TwolinkData.decodeTable(data.simulation);
+    if (simulation.t.length < 2) simulation = null;
+    else {
+      simulation.tipY = new Float64Array(simulation.t.length);
+      simulation.tipZ = new Float64Array(simulation.t.length);
+      for (let k = 0; k < simulation.t.length; ++k) {
+        const tip = TwolinkData.tipOf(data.arm, simulation.phi1[k], simulation.phi2[k]);
+        simulation.tipY[k] = tip[0];
+        simulation.tipZ[k] = tip[1];
+      }
+    }
+  }
+
+  function header() {
+    const method = data.variant ? `${data.method} (${data.variant})` : data.method;
+    document.getElementById("title").textContent = data.title;
+    const parts = [`method ${method}`, `${data.knot_count} knots`,
+      `duration ${duration.toFixed(3)} s`];
+    const b = data.binding;
+    if (b) {
+      const which = b.joint ? `${b.quantity} of joint ${b.joint}` : b.quantity;
+      parts.push(`binding limit: ${which} at ${(100 * b.ratio).toFixed(1)} % (t = ${b.t.toFixed(2)} s)`);
+    }
+    document.getElementById("facts").textContent = parts.join(" \u00b7 ");
+    const status = document.getElementById("status");
+    const ok = data.status.code === "ok";
+    status.textContent = ok ? "status ok: within every limit"
+      : `status ${data.status.code}: ${data.status.message}`;
+    status.className = ok ? "ok" : "bad";
+    document.title = `${data.title} - twolink viewer`;
+  }
+
+  function legend() {
+    const c = TwolinkPlane.colors;
+    const items = [[c.link, "arm now"], [c.trace, "tip trace"], [c.path, "planned path"],
+      [c.knot, "knots"], [c.reach, "reach"]];
+    if (data.binding) items.push([c.binding, "pose of the binding limit"]);
+    if (simulation) items.push([c.ghost, data.simulation.label || "simulation"]);
+    if (data.cell && data.cell.obstacles) items.push([c.obstacleEdge, "obstacles"]);
+    const box = document.getElementById("plane-legend");
+    for (const [color, label] of items) {
+      const item = document.createElement("span");
+      const swatch = document.createElement("i");
+      swatch.style.background = color;
+      item.append(swatch, label);
+      box.append(item);
+    }
+  }
+
+  header();
+  legend();
+  const plane = new TwolinkPlane.Plane(document.getElementById("plane"), data, samples, simulation);
+  const slider = document.getElementById("slider");
+  const timeLabel = document.getElementById("time");
+  const readout = document.getElementById("readout");
+  const playButton = document.getElementById("play");
+  const speedSelect = document.getElementById("speed");
+  slider.max = String(duration);
+
+  let current = TwolinkData.stateAt(samples, data.arm, 0);
+  let ghost = null;
+  let playing = false;
+  let lastFrame = null;
+
+  function render() {
+    plane.draw(current, ghost);
+    plots.show(current.t);
+    slider.value = String(current.t);
+    timeLabel.textContent = `t = ${current.t.toFixed(3)} s / ${duration.toFixed(3)} s`;
+    const f = (v) => (Number.isFinite(v) ? v.toFixed(4) : "-");
+    readout.textContent = `phi = (${f(current.phi[0])}, ${f(current.phi[1])}) rad   ` +
+      `dphi = (${f(current.dphi[0])}, ${f(current.dphi[1])}) rad/s   ` +
+      `tip = (${f(current.tip[0])}, ${f(current.tip[1])}) m`;
+  }
+
+  function seek(t) {
+    const time = Math.min(duration, Math.max(0, Number(t)));
+    if (!Number.isFinite(time)) return;
+    current = TwolinkData.stateAt(samples, data.arm, time);
+    ghost = simulation ? TwolinkData.stateAt(simulation, data.arm, time) : null;
+    render();
+  }
+
+  const plots = new TwolinkPlots.Plots(document.getElementById("plots"), data, samples, seek);
+
+  function setPlaying(on) {
+    playing = on;
+    playButton.textContent = on ? "Pause" : "Play";
+    if (on) {
+      if (current.t >= duration) seek(0);
+      lastFrame = null;
+      requestAnimationFrame(frame);
+    }
+  }
+
+  function frame(now) {
+    if (!playing) return;
+    if (lastFrame !== null) {
+      const t = current.t + ((now - lastFrame) / 1000) * Number(speedSelect.value);
+      seek(t);
+      if (t >= duration) {
+        setPlaying(false);
+        return;
+      }
+    }
+    lastFrame = now;
+    requestAnimationFrame(frame);
+  }
+
+  // One sample forward or back from the current time.
+  function step(direction) {
+    setPlaying(false);
+    const i = TwolinkData.interval(samples.t, current.t);
+    let k = i + 1;
+    if (direction < 0) k = samples.t[i] < current.t ? i : i - 1;
+    seek(samples.t[Math.min(count - 1, Math.max(0, k))]);
+  }
+
+  function changeSpeed(direction) {
+    const k = speeds.indexOf(Number(speedSelect.value));
+    speedSelect.value = String(speeds[Math.min(speeds.length - 1, Math.max(0, k + direction))]);
+  }
+
+  playButton.addEventListener("click", () => setPlaying(!playing));
+  document.getElementById("back").addEventListener("click", () => step(-1));
+  document.getElementById("forward").addEventListener("click", () => step(1));
+  slider.addEventListener("input", () => {
+    setPlaying(false);
+    seek(Number(slider.value));
+  });
+  document.addEventListener("keydown", (e) => {
+    if (e.target === speedSelect) return;  // the select's own arrow keys
+    const keys = {
+      " ": () => setPlaying(!playing),
+      ArrowRight: () => step(1),
+      ArrowLeft: () => step(-1),
+      ArrowUp: () => changeSpeed(1),
+      ArrowDown: () => changeSpeed(-1),
+    };
+    if (!keys[e.key]) return;
+    e.preventDefault();
+    keys[e.key]();
+  });
+  window.addEventListener("resize", () => {
+    plane.resize();
+    plots.resize();
+    render();
+  });
+
+  window.twolink = {
+    duration,
+    sampleCount: count,
+    seek,
+    state: () => ({
+      t: current.t,
+      phi: current.phi.slice(),
+      tip: current.tip.slice(),
+      dphi: current.dphi.slice(),
+      playing,
+      ghost: ghost ? { phi: ghost.phi.slice() } : null,
+    }),
+  };
+
+  seek(0);
+  requestAnimationFrame(() => {
+    document.documentElement.dataset.ready = "true";
+  });
+})();
