@@ -73,6 +73,30 @@ if(TWOLINK_BUILD_APP)
   target_compile_definitions(test_viewer PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
   add_dependencies(test_viewer twolink_cli)
 
+  # The viewer in a real headless Chromium (tests/browser, pytest with selenium): the
+  # test skips, saying what is missing, without Chromium or selenium, and fails
+  # instead where CI=true. Debian's selenium is installed for /usr/bin/python3.
+  if(EXISTS /usr/bin/python3)
+    set(TWOLINK_BROWSER_PYTHON /usr/bin/python3)
+  else()
+    find_program(TWOLINK_BROWSER_PYTHON python3)
+  endif()
+  if(TWOLINK_BROWSER_PYTHON)
+    execute_process(COMMAND ${TWOLINK_BROWSER_PYTHON} -c "import pytest"
+                    RESULT_VARIABLE _no_pytest OUTPUT_QUIET ERROR_QUIET)
+  endif()
+  if(TWOLINK_BROWSER_PYTHON AND _no_pytest EQUAL 0)
+    add_test(NAME browser_viewer
+             COMMAND ${TWOLINK_BROWSER_PYTHON} -m pytest -q -rs -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+    set_tests_properties(browser_viewer PROPERTIES
+      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;TWOLINK_CLI=$<TARGET_FILE:twolink_cli>;TWOLINK_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      SKIP_REGULAR_EXPRESSION "SKIPPED \\["
+      TIMEOUT 300)
+  else()
+    message(STATUS "browser_viewer test not registered: no python3 with pytest")
+  endif()
+
   twolink_add_test(test_plot_paper)
   target_link_libraries(test_plot_paper PRIVATE twolink_io nlohmann_json::nlohmann_json)
   target_compile_definitions(test_plot_paper PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")

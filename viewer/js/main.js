@@ -88,12 +88,24 @@
       `tip = (${f(current.tip[0])}, ${f(current.tip[1])}) m`;
   }
 
-  function seek(t) {
+  // The state changes at once (state() tells it); the drawing follows at the next
+  // frame, once however many seeks came before it (a dragged slider, a test).
+  let renderPending = false;
+  function setTime(t) {
     const time = Math.min(duration, Math.max(0, Number(t)));
     if (!Number.isFinite(time)) return;
     current = TwolinkData.stateAt(samples, data.arm, time);
     ghost = simulation ? TwolinkData.stateAt(simulation, data.arm, time) : null;
-    render();
+  }
+
+  function seek(t) {
+    setTime(t);
+    if (renderPending) return;
+    renderPending = true;
+    requestAnimationFrame(() => {
+      renderPending = false;
+      render();
+    });
   }
 
   const plots = new TwolinkPlots.Plots(document.getElementById("plots"), data, samples, seek);
@@ -112,7 +124,8 @@
     if (!playing) return;
     if (lastFrame !== null) {
       const t = current.t + ((now - lastFrame) / 1000) * Number(speedSelect.value);
-      seek(t);
+      setTime(t);
+      render();
       if (t >= duration) {
         setPlaying(false);
         return;
@@ -176,7 +189,9 @@
     }),
   };
 
-  seek(0);
+  setTime(0);
+  render();
+  // uPlot finishes its first drawing in a microtask: ready at the next frame.
   requestAnimationFrame(() => {
     document.documentElement.dataset.ready = "true";
   });
