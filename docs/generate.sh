@@ -5,6 +5,8 @@
 #   docs/paper-61/figures/*.png, motion.gif
 #   docs/paper-121/figures/*.png
 #   docs/optimal-61/figures/*.png         the time-optimal method on the same example
+#   docs/figures/viewer_paper_61.png      the viewer of paper-61 at t = 20 s (needs
+#                                         chromium, chromium-driver, python3-selenium)
 # (PNG and one GIF only: the SVGs, scripts and data stay out of the repository;
 # `twolink paper -o DIR` writes them all.)
 # Usage: docs/generate.sh [BUILD_DIR]      BUILD_DIR holds the twolink binary (default: build)
@@ -28,4 +30,8 @@ rm -rf "${here:?}/figures"
 mkdir -p "$here/figures"
 cp "$tmp/paper/figures/"*.png "$here/figures/"
 cp "$tmp/paper/report.md" "$here/report.md"
+"$build/twolink" view "$tmp/paper/paper-61" >/dev/null
+/usr/bin/python3 "$here/../tools/viewer_screenshot.py" "$tmp/paper/paper-61/viewer.html" \
+  "$here/figures/viewer_paper_61.png" --time 20 --size 1400x900 >/dev/null ||
+  echo "docs/figures/viewer_paper_61.png not drawn (see above)" >&2
 echo "wrote $here/report.md and its figures"

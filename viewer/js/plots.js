@@ -169,9 +169,13 @@ const TwolinkPlots = (() => {
       const columns = rect.width > 700 ? 2 : 1;
       const rows = Math.ceil(this.plots.length / columns);
       const chrome = 52;  // [px] a plot's title and legend rows
-      const width = Math.floor(rect.width / columns) - 12;
+      const box = Math.floor(rect.width / columns) - 4;  // [px] a plot's box, 4 px apart
+      const width = box - 10;  // its padding and border
       const height = Math.max(90, Math.floor(rect.height / rows) - chrome);
-      for (const p of this.plots) p.setSize({ width, height });
+      for (const p of this.plots) {
+        p.root.parentElement.style.width = `${box}px`;
+        p.setSize({ width, height });
+      }
       this.show(this.time || 0);
     }
 
