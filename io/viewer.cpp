@@ -182,14 +182,19 @@ json limits_of(const Summary& s, const PlanFolder& p) {
   return limits;
 }
 
-// JSON inside a <script> element: "</script>" would end it early. '/' occurs only
-// inside strings, where "\/" is the same character.
+// JSON inside a <script> element: "</script>" would end it early and "<!--" change
+// how the rest is parsed, and no string may spell an http(s):// address. '<' and '/'
+// occur only inside strings, where "\u003c" and "\/" are the same characters.
 std::string script_safe(const std::string& text) {
   std::string out;
-  out.reserve(text.size());
+  out.reserve(text.size() + text.size() / 32);
   for (char c : text) {
-    if (c == '/') out += '\\';
-    out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else if (c == '/')
+      out += "\\/";
+    else
+      out += c;
   }
   return out;
 }
@@ -278,7 +283,7 @@ fs::path write_viewer(const fs::path& dir, const std::optional<fs::path>& file,
                       const std::string& title) {
   // The plan folder first: a bad one is reported as such, whatever the target.
   const std::string html = viewer_html(dir, title);
-  const fs::path target = file ? *file : dir / pf::kViewer.name;
+  fs::path target = file ? *file : dir / pf::kViewer.name;
   std::error_code ec;
   if (fs::is_directory(target, ec))
     throw InputError("viewer output '" + target.string() + "' is a folder, not a file");

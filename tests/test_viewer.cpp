@@ -236,10 +236,13 @@ TEST(Viewer, WriteReplacesThePageAtomicallyAndLeavesNoTemporary) {
   EXPECT_EQ(test::cli::read_text(dir / "viewer.html"), io::viewer_html(dir));
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_FALSE(contains(entry.path().filename().string(), ".tmp-")) << entry.path();
-  // Elsewhere, with a title of its own.
+  // Elsewhere, with a title of its own that must not end or change the script.
   const fs::path other = dir / "elsewhere.html";
-  io::write_viewer(dir, other, "my plan");
-  EXPECT_EQ(embedded_data(test::cli::read_text(other))["title"], "my plan");
+  const std::string title = "my plan </script><!-- <script> https://example.org";
+  io::write_viewer(dir, other, title);
+  const std::string page = test::cli::read_text(other);
+  EXPECT_EQ(embedded_data(page)["title"], title);
+  EXPECT_FALSE(contains(page, "https://"));
   EXPECT_EQ(embedded_data(test::cli::read_text(dir / "viewer.html"))["title"],
             dir.filename().string());
   fs::remove_all(dir);
