@@ -1,5 +1,5 @@
-"""viewer.html in a real headless Chromium: the page of the paper example and of an
-optimal plan loads from file:// without a console error, says the plan's duration
+"""viewer.html in a real headless Chromium: the page of the paper example, of an
+optimal plan and of a jerk-limited one loads from file:// without a console error, says the plan's duration
 and sample count, shows exactly trajectory.csv's samples after seek(t) and the
 motion in between, plays, steps, seeks on a click, and draws a non-blank frame;
 a page with the optional entries (simulation, program marks, a cell) draws them.
@@ -27,6 +27,7 @@ SOURCE_DIR = pathlib.Path(os.environ.get("TWOLINK_SOURCE_DIR",
                                          pathlib.Path(__file__).resolve().parents[2]))
 CLI = os.environ.get("TWOLINK_CLI", str(SOURCE_DIR / "build" / "twolink"))
 PAPER = str(SOURCE_DIR / "data" / "paper-61.yaml")
+JERK = str(SOURCE_DIR / "docs" / "jerk-h61" / "path-h-jerk.yaml")
 
 # A sample is shown as it is: only the last bits of the forward kinematics may differ.
 SAMPLE_TOL = 1e-9  # [rad], [m]
@@ -72,6 +73,9 @@ def plans(tmp_path_factory):
     run("plan", PAPER, "-o", str(root / "paper-200"), "--rate", "200", "-q")
     run("plan", PAPER, "--set", "method=optimal", "-o", str(root / "optimal-200"), "--rate",
         "200", "-q")
+    # The third kind of plan: optimal with jerk limits.
+    run("plan", JERK, "-o", str(root / "jerk"), "--view", "-q")
+    run("plan", JERK, "-o", str(root / "jerk-200"), "--rate", "200", "-q")
     return root
 
 
@@ -103,7 +107,7 @@ class Page:
                        "return window.twolink.state(); });", times)
 
 
-@pytest.fixture(scope="module", params=["paper", "optimal"])
+@pytest.fixture(scope="module", params=["paper", "optimal", "jerk"])
 def page(request, driver, plans):
     return Page(driver, plans / request.param)
 

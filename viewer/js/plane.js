@@ -130,7 +130,12 @@ const TwolinkPlane = (() => {
         const [tx, tz] = this.px(st.tip[0], st.tip[1]);
         g.fillStyle = "#b35900";
         g.font = "12px sans-serif";
-        g.fillText(`binding limit, t = ${b.t.toFixed(2)} s`, tx + 8, tz - 8);
+        const label = `binding limit, t = ${b.t.toFixed(2)} s`;
+        // Right of the tip, or left of it where the canvas ends.
+        const left = tx + 8 + g.measureText(label).width > this.width - 4;
+        g.textAlign = left ? "right" : "left";
+        g.fillText(label, left ? tx - 8 : tx + 8, tz - 8);
+        g.textAlign = "left";
       }
       this.background = off;
     }
