@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -233,6 +234,10 @@ TEST(Viewer, WriteReplacesThePageAtomicallyAndLeavesNoTemporary) {
   const fs::path dir = paper_folder(Method::optimal);
   test::cli::write_text(dir / "viewer.html", "an older page");
   EXPECT_EQ(io::write_viewer(dir), dir / "viewer.html");
+  // One of twolink's own files of a plan folder, so that a later run may replace it.
+  const auto own = pf::optional_files();
+  EXPECT_TRUE(std::any_of(own.begin(), own.end(),
+                          [](const pf::File& f) { return f.name == "viewer.html"; }));
   EXPECT_EQ(test::cli::read_text(dir / "viewer.html"), io::viewer_html(dir));
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_FALSE(contains(entry.path().filename().string(), ".tmp-")) << entry.path();
