@@ -247,7 +247,7 @@ std::string viewer_data_json(const fs::path& dir, const std::string& title) {
   data["format"] = 1;
   data["title"] = title;
   data["twolink_version"] = p.twolink_version;
-  data["method"] = std::string(to_string(p.method));
+  data["method"] = p.method;
   data["variant"] = s.find("/optimal/jerk") ? json("jerk-limited") : json(nullptr);
   data["status"] = {{"code", s.string("/status/code")}, {"message", s.string("/status/message")}};
   const json* limits_ok = s.find("/final/limits_ok");

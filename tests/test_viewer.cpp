@@ -273,7 +273,7 @@ TEST(Viewer, BadFoldersAreRefusedWithTheirProblem) {
     EXPECT_THROW(io::write_viewer(dir), InputError);
     EXPECT_FALSE(fs::exists(dir / "viewer.html"));
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()),
-              static_cast<std::ptrdiff_t>(pf::files_of(Method::optimal).size() + 1));
+              static_cast<std::ptrdiff_t>(pf::common_files().size() + 1));
     fs::remove_all(dir);
   };
   const auto replace_line = [](int line, const std::string& with) {
