@@ -107,6 +107,7 @@ add_library(twolink
   src/optimal/plan_optimal.cpp
   src/result.cpp
   src/planner.cpp
+  src/stop.cpp
   src/jerk/grid.cpp src/jerk/ipm.cpp src/jerk/ipm_blocks.cpp src/jerk/ipm_kkt.cpp src/jerk/nlp.cpp src/jerk/check.cpp src/jerk/law.cpp src/jerk/plan.cpp
   src/jerk/seven_segment.cpp src/jerk/start.cpp src/jerk/plan_jerk.cpp)
 add_library(twolink::twolink ALIAS twolink)
@@ -158,6 +159,7 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
     io/plan_writer.cpp
     io/joint_trajectory.cpp
     io/atomic_dir.cpp
+    io/own_files.cpp
     io/csv.cpp
     io/paper_example.cpp
     io/method_comparison.cpp

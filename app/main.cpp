@@ -2,7 +2,8 @@
 //   twolink plan CONFIG.yaml -o DIR    plan and write the plan folder
 //   twolink paper [-o DIR]             the paper's example, N = 61 and 121
 // Exit codes: 0 success, 2 invalid input, 3 a plan that exceeds a limit (written),
-// 4 limits that admit no motion (nothing written), 1 anything else.
+// 4 limits that admit no motion (nothing written), 5 not converged, 1 an output that
+// cannot be written (a full disk, a file size limit), out of memory, anything else.
 #include <twolink/io/atomic_dir.hpp>
 #include <twolink/io/config.hpp>
 #include <twolink/io/figures.hpp>
@@ -20,6 +21,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -44,6 +46,7 @@ int exit_code(const Status& status) {
     case StatusCode::limits_exceeded: return kExitLimitsExceeded;
     case StatusCode::infeasible: return kExitInfeasible;
     case StatusCode::not_converged: return kExitNotConverged;
+    case StatusCode::cancelled: return kExitFailure;  // the CLI sets no stop hook
   }
   return kExitFailure;
 }
@@ -58,6 +61,7 @@ struct PlanCommand {
   bool json = false;                   // summary.json to standard output, no folder
   std::vector<std::string> overrides;  // --set KEY=VALUE
   bool ros = false;                    // also joint_trajectory.yaml
+  bool overwrite = false;              // replace the folder whatever it holds
 };
 
 // The flags are checked here, not by CLI11, so their messages read like the
@@ -83,7 +87,7 @@ int run_plan(const PlanCommand& cmd) {
   if (cmd.plot && !io::find_gnuplot())  // before any work, so nothing is written
     throw InputError("--plot needs gnuplot, which is not on PATH: install gnuplot-nox");
   // A folder we may not replace is refused before planning.
-  if (!cmd.output.empty()) io::check_output_folder(cmd.output);
+  if (!cmd.output.empty()) io::check_output_folder(cmd.output, cmd.overwrite);
   const Result result = plan(config.problem, config.method);
   if (result.status.code == StatusCode::infeasible) {
     std::fprintf(stderr, "error: infeasible: %s\n", result.status.message.c_str());
@@ -98,21 +102,29 @@ int run_plan(const PlanCommand& cmd) {
   if (cmd.json) {  // the summary alone, for sweeps and scripts
     std::fputs(io::summary_json(result, samples, config.output.rate).c_str(), stdout);
     if (!cmd.output.empty())
-      io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
-        io::write_plan_files(dir, result, samples, config.output.rate);
-      });
+      io::write_directory_atomically(
+          cmd.output,
+          [&](const std::filesystem::path& dir) {
+            io::write_plan_files(dir, result, samples, config.output.rate);
+            io::keep_figure_style(cmd.output, dir);
+          },
+          cmd.overwrite);
     if (!result.status.ok())
       std::fprintf(stderr, "warning: %s: %s\n", std::string(result.status.name()).c_str(),
                    result.status.message.c_str());
     return exit_code(result.status);
   }
-  io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
-    io::write_plan_files(dir, result, samples, config.output.rate);
-    if (cmd.ros)
-      io::write_text(dir / io::plan_folder::kJointTrajectory.name,
-                     io::joint_trajectory_yaml(result, config.joints));
-    if (cmd.plot) io::plot_plan_folder(dir);
-  });
+  io::write_directory_atomically(
+      cmd.output,
+      [&](const std::filesystem::path& dir) {
+        io::write_plan_files(dir, result, samples, config.output.rate);
+        if (cmd.ros)
+          io::write_text(dir / io::plan_folder::kJointTrajectory.name,
+                         io::joint_trajectory_yaml(result, config.joints));
+        io::keep_figure_style(cmd.output, dir);  // an edited style survives the re-plan
+        if (cmd.plot) io::plot_plan_folder(dir);
+      },
+      cmd.overwrite);
   if (!cmd.quiet) {
     app::print_plan_summary(stdout, result);
     std::string files;
@@ -128,15 +140,15 @@ int run_plan(const PlanCommand& cmd) {
   return exit_code(result.status);
 }
 
-int run_plot(const std::string& dir) {
-  const auto result = io::plot_plan_folder(dir);
+int run_plot(const std::string& dir, bool overwrite) {
+  const auto result = io::plot_plan_folder(dir, overwrite);
   for (const auto& w : result.warnings) std::fprintf(stderr, "gnuplot: %s", w.c_str());
   for (const auto& s : result.skipped) std::printf("  skipped %s\n", s.c_str());
   std::printf("wrote %s/figures (%zu files)\n", dir.c_str(), result.files.size());
   return kExitOk;
 }
 
-int run_paper(const std::string& output, bool no_plot) {
+int run_paper(const std::string& output, bool no_plot, bool overwrite) {
   // Planning never needs gnuplot: without it the figures are skipped with a note.
   const bool draw = !output.empty() && !no_plot && io::find_gnuplot().has_value();
   if (!output.empty() && !no_plot && !draw)
@@ -147,7 +159,7 @@ int run_paper(const std::string& output, bool no_plot) {
     Result result;
     std::vector<Sample> samples;
   };
-  if (!output.empty()) io::check_output_folder(output);
+  if (!output.empty()) io::check_output_folder(output, overwrite);
   std::vector<Run> runs;
   for (int n : {61, 121}) {
     io::Config config = io::paper_example_config(n);
@@ -161,20 +173,23 @@ int run_paper(const std::string& output, bool no_plot) {
   const Result optimal = plan(optimal_config.problem, optimal_config.method);
   const auto optimal_samples = sample(optimal, optimal_config.output.rate);
   if (!output.empty())
-    io::write_directory_atomically(output, [&](const std::filesystem::path& dir) {
-      for (const auto& r : runs) {
-        const auto sub = dir / ("paper-" + std::to_string(r.knots));
-        std::filesystem::create_directory(sub);
-        io::write_plan_files(sub, r.result, r.samples, r.config.output.rate);
-      }
-      std::filesystem::create_directory(dir / "optimal-61");
-      io::write_plan_files(dir / "optimal-61", optimal, optimal_samples,
-                           optimal_config.output.rate);
-      if (draw) {
-        io::plot_paper_comparison(dir);
-        io::plot_plan_folder(dir / "optimal-61");
-      }
-    });
+    io::write_directory_atomically(
+        output,
+        [&](const std::filesystem::path& dir) {
+          for (const auto& r : runs) {
+            const auto sub = dir / ("paper-" + std::to_string(r.knots));
+            std::filesystem::create_directory(sub);
+            io::write_plan_files(sub, r.result, r.samples, r.config.output.rate);
+          }
+          std::filesystem::create_directory(dir / "optimal-61");
+          io::write_plan_files(dir / "optimal-61", optimal, optimal_samples,
+                               optimal_config.output.rate);
+          if (draw) {
+            io::plot_paper_comparison(dir);
+            io::plot_plan_folder(dir / "optimal-61");
+          }
+        },
+        overwrite);
   for (const auto& r : runs) {
     std::printf("\n");
     print_plan_summary(stdout, r.result);
@@ -192,6 +207,9 @@ int run_paper(const std::string& output, bool no_plot) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Beyond `ulimit -f` a write then fails with EFBIG and its message names the file,
+  // instead of the process dying of SIGXFSZ in silence.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"twolink: trajectory planning and tip-speed control for two-link planar arms"};
   app.set_version_flag("--version", std::string("twolink ") + twolink::kVersion);
   app.require_subcommand(1);
@@ -219,11 +237,16 @@ int main(int argc, char** argv) {
       "Also write OUTPUT/joint_trajectory.yaml (ROS 2 trajectory_msgs/msg/JointTrajectory)");
   plan->add_flag("--plot", plan_cmd.plot,
                  "Also draw the figures into OUTPUT/figures (needs gnuplot-nox)");
+  plan->add_flag("--overwrite", plan_cmd.overwrite,
+                 "Replace OUTPUT even if it holds files twolink did not write (they are lost)");
 
   std::string plot_dir;
   auto* plot = app.add_subcommand(
       "plot", "Draw the figures of a plan folder into DIR/figures (needs gnuplot-nox)");
   plot->add_option("dir", plot_dir, "Plan folder written by twolink plan")->required();
+  bool plot_overwrite = false;
+  plot->add_flag("--overwrite", plot_overwrite,
+                 "Replace DIR/figures even if it holds files twolink did not write");
 
   std::string paper_output;
   auto* paper = app.add_subcommand("paper", "Run the paper's example (N = 61 and 121, built in)");
@@ -231,6 +254,9 @@ int main(int argc, char** argv) {
                     "Output folder: the plans, their figures and report.md");
   bool paper_no_plot = false;
   paper->add_flag("--no-plot", paper_no_plot, "Write the plans without figures");
+  bool paper_overwrite = false;
+  paper->add_flag("--overwrite", paper_overwrite,
+                  "Replace OUTPUT even if it holds files twolink did not write");
 
   try {
     app.parse(argc, argv);
@@ -244,11 +270,16 @@ int main(int argc, char** argv) {
   }
   try {
     if (plan->parsed()) return run_plan(plan_cmd);
-    if (plot->parsed()) return run_plot(plot_dir);
-    return run_paper(paper_output, paper_no_plot);
+    if (plot->parsed()) return run_plot(plot_dir, plot_overwrite);
+    return run_paper(paper_output, paper_no_plot, paper_overwrite);
   } catch (const twolink::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitInvalidInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "error: out of memory: the task needs more memory than the system "
+                         "gives (fewer knots, a lower output.rate or fewer speed_fit.iterations "
+                         "need less; docs/resources.md)\n");
+    return kExitFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitFailure;

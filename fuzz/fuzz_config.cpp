@@ -1,6 +1,11 @@
 // libFuzzer harness: bytes -> io::parse_config(text, "fuzz.yaml"), which must
 // return or throw InputError (anything else aborts), then the configuration is
-// planned and a planned result checked against tests/invariants.hpp.
+// planned, a planned result checked against tests/invariants.hpp, and its ROS
+// message written with the configuration's joint names (which may only be
+// refused with an InputError). Every key of the configuration reaches the
+// planner this way: path.segments and path.arcs with their tolerance, limits.jerk,
+// limits.position, speed_limit, profiles by knot and by arc length, joints; the
+// seeds in fuzz/corpus/config hold one of each.
 //
 // Planning is skipped for configurations that are valid but large by design
 // (more than kMaxPlannedKnots knots, or jerk limits with more than 8 knots: the
@@ -9,6 +14,7 @@
 #include "invariants.hpp"
 
 #include <twolink/io/config.hpp>
+#include <twolink/io/joint_trajectory.hpp>
 #include <twolink/planner.hpp>
 
 #include <cstdio>
@@ -61,6 +67,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     violation("invariant violated: " + what + "\n  status " + std::string(status.name()) + ": " +
                   status.message,
               text);
+  if (test::has_motion(result)) {
+    try {
+      (void)io::joint_trajectory_yaml(result, config.joints);
+    } catch (const InputError&) {
+    } catch (const std::exception& e) {
+      violation(std::string("joint_trajectory_yaml threw: ") + e.what(), text);
+    }
+  }
   // The output rate: at most 1e7 samples, else an InputError.
   try {
     if (result.duration * config.output.rate <= 2e4)

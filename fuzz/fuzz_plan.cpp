@@ -3,8 +3,11 @@
 // exception escapes Planner::plan, the status is not one of the codes, or a
 // planned result breaks an invariant of tests/invariants.hpp.
 //
-// The jerk-limited method (limits.jerk) takes about 0.3 s per input: it is
-// enabled only when the first byte is 0xFF, and then with at most 6 knots.
+// The first byte picks the kind of task (Task below): plain knots; a geometric
+// path of lines and arcs refined to a tolerance (0xFE), with a profile by arc
+// length now and then; jerk limits (0xFF: about 0.3 s per input, so at most 6
+// knots). A new kind of task (polylines, programs of moves) gets a byte and a
+// decoder beside decode_segments.
 #include "invariants.hpp"
 
 #include <twolink/paper_example.hpp>
@@ -16,6 +19,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include <variant>
+#include <vector>
 
 namespace {
 
@@ -57,13 +62,38 @@ std::string describe(const Problem& p, const MethodOptions& o) {
   return out;
 }
 
+enum class Task { knots, segments, jerk };
+
+Task task_of(std::uint8_t first) {
+  if (first == 0xFF) return Task::jerk;
+  if (first == 0xFE) return Task::segments;
+  return Task::knots;
+}
+
+std::vector<SegmentSpec> g_segments;  // for describe()
+
+std::string describe_segments() {
+  std::string out;
+  char buf[160];
+  for (const auto& spec : g_segments) {
+    if (const auto* line = std::get_if<LineTo>(&spec))
+      std::snprintf(buf, sizeof buf, " LineTo{{%.17g, %.17g}},", line->to[0], line->to[1]);
+    else
+      std::snprintf(buf, sizeof buf, " ArcAround{{%.17g, %.17g}, %.17g},",
+                    std::get<ArcAround>(spec).center[0], std::get<ArcAround>(spec).center[1],
+                    std::get<ArcAround>(spec).sweep_deg);
+    out += buf;
+  }
+  return out.empty() ? out : "segments:" + out + "\n";
+}
+
 const Problem* g_problem = nullptr;
 const MethodOptions* g_options = nullptr;
 
 [[noreturn]] void violation(const std::string& what, const Status& status) {
   std::fprintf(stderr, "fuzz_plan: invariant violated: %s\n  status %s: %s\n%s", what.c_str(),
                std::string(status.name()).c_str(), status.message.c_str(),
-               g_problem ? describe(*g_problem, *g_options).c_str() : "");
+               g_problem ? (describe(*g_problem, *g_options) + describe_segments()).c_str() : "");
   std::abort();
 }
 
@@ -151,6 +181,42 @@ Problem decode_problem(FuzzedDataProvider& in, bool wild, int max_knots) {
   return p;
 }
 
+// The decoded knots become the ends of lines, or of arcs about a centre near the
+// shoulder; the path must be valid GeometricPath input or the input is skipped.
+// The knot profile goes (its knot numbers referred to the walk), one by arc
+// length may come.
+bool decode_segments(FuzzedDataProvider& in, bool wild, Problem& p) {
+  g_segments.clear();
+  for (std::size_t k = 1; k < p.knots.size(); ++k) {
+    if (in.ConsumeIntegralInRange<int>(0, 2) == 0) {
+      const Vec2 center(in.ConsumeFloatingPointInRange<double>(-0.2, 0.2),
+                        in.ConsumeFloatingPointInRange<double>(-0.2, 0.2));
+      g_segments.push_back(
+          ArcAround{center, in.ConsumeFloatingPointInRange<double>(-120.0, 120.0)});
+    } else {
+      g_segments.push_back(LineTo{p.knots[k]});
+    }
+  }
+  try {
+    p.geometry = GeometricPath::from_segments(p.knots.front(), g_segments);
+  } catch (const InputError&) {
+    return false;
+  }
+  p.knots = p.geometry->knots();
+  p.tolerance = log_range(in, 1e-8, 1e-1, wild);
+  p.profile.reset();
+  if (in.ConsumeBool()) {
+    const double length = p.geometry->length();
+    ArcLengthProfile profile;
+    profile.breakpoints = {
+        {0.0, 0.0},
+        {length * in.ConsumeProbability<double>(), log_range(in, 1e-3, 5.0, wild)},
+        {length, 0.0}};
+    p.arc_length_profile = profile;
+  }
+  return true;
+}
+
 MethodOptions decode_options(FuzzedDataProvider& in, bool wild) {
   MethodOptions o;
   o.method = in.ConsumeBool() ? Method::paper : Method::optimal;
@@ -176,11 +242,13 @@ MethodOptions decode_options(FuzzedDataProvider& in, bool wild) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const bool jerk = data[0] == 0xFF;
+  const Task task = task_of(data[0]);
+  const bool jerk = task == Task::jerk;
   FuzzedDataProvider in(data + 1, size - 1);
   const bool wild = in.ConsumeIntegralInRange<int>(0, 3) == 0;
-  const Problem problem = decode_problem(in, wild, jerk ? 6 : 40);
-  Problem input = problem;
+  g_segments.clear();
+  Problem input = decode_problem(in, wild, jerk ? 6 : task == Task::segments ? 8 : 40);
+  if (task == Task::segments && !decode_segments(in, wild, input)) return 0;
   MethodOptions options = decode_options(in, wild);
   if (jerk) {
     input.limits.jerk = Vec2(log_range(in, 1e-2, 1e4, wild), log_range(in, 1e-2, 1e4, wild));

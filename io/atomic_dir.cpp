@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace twolink::io {
 
@@ -25,24 +26,16 @@ namespace {
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
-// Failures the user can fix (space, permissions, a read-only or wrong path) are
-// invalid input, exit code 2; anything else is twolink's or the system's.
+// A target refused before any work is invalid input (exit code 2): the user names
+// another folder or fixes its permissions.
+[[noreturn]] void fail_check(const std::string& what, int error) {
+  throw InputError(what + ": " + std::strerror(error));
+}
+
+// A write that fails on the way (a full disk, a file-size limit, an I/O error):
+// the output cannot be written, OutputError.
 [[noreturn]] void fail_io(const std::string& what, int error) {
-  const std::string message = what + ": " + std::strerror(error);
-  switch (error) {
-    case ENOSPC:
-    case EDQUOT:
-    case EACCES:
-    case EPERM:
-    case EROFS:
-    case ENOTDIR:
-    case ENAMETOOLONG:
-    case ELOOP:
-    case EEXIST:
-    case ENOTEMPTY:
-    case EISDIR: throw InputError(message);
-    default: throw std::runtime_error(message);
-  }
+  throw OutputError(what + ": " + std::strerror(error));
 }
 
 // The absolute, normalized target without a trailing separator.
@@ -78,7 +71,8 @@ bool pid_is_gone(long pid) {
 
 void require_writable_folder(const fs::path& target, const fs::path& folder) {
   if (::access(folder.c_str(), W_OK | X_OK) != 0)
-    fail_io("output folder " + quoted(target) + " cannot be written in " + quoted(folder), errno);
+    fail_check("output folder " + quoted(target) + " cannot be written in " + quoted(folder),
+               errno);
 }
 
 }  // namespace
@@ -89,7 +83,7 @@ bool is_twolink_folder(const fs::path& dir) {
          (clean.filename() == "figures" && holds_twolink_files(clean.parent_path()));
 }
 
-void check_output_folder(const fs::path& target) {
+void check_output_folder(const fs::path& target, bool overwrite) {
   // The name as given: "", ".", "out/.." or "/" name no folder of its own to replace.
   std::string given = target.string();
   if (given.empty())
@@ -104,7 +98,7 @@ void check_output_folder(const fs::path& target) {
   std::error_code ec;
   const auto status = fs::symlink_status(clean, ec);
   if (ec && status.type() != fs::file_type::not_found)
-    fail_io("output folder " + quoted(target) + " cannot be examined", ec.value());
+    fail_check("output folder " + quoted(target) + " cannot be examined", ec.value());
   if (fs::is_symlink(status)) {
     const fs::path to = fs::read_symlink(clean, ec);
     if (!fs::exists(clean, ec))
@@ -120,19 +114,36 @@ void check_output_folder(const fs::path& target) {
            ancestor != ancestor.root_path())
       ancestor = ancestor.parent_path();
     if (!fs::is_directory(ancestor, ec))
-      fail_io("output folder " + quoted(target) + " cannot be created: " + quoted(ancestor) +
-                  " is not a folder",
-              ENOTDIR);
+      fail_check("output folder " + quoted(target) + " cannot be created: " + quoted(ancestor) +
+                     " is not a folder",
+                 ENOTDIR);
     require_writable_folder(target, ancestor);
     return;
   }
   if (!fs::is_directory(status))
     throw InputError("output " + quoted(target) + " exists and is not a folder");
   const auto entries = fs::directory_iterator(clean, ec);
-  if (ec) fail_io("output folder " + quoted(target) + " cannot be read", ec.value());
-  if (entries != fs::directory_iterator() && !is_twolink_folder(clean))
-    throw InputError("output folder " + quoted(target) +
-                     " is not empty and not a twolink plan folder: refusing to replace it");
+  if (ec) fail_check("output folder " + quoted(target) + " cannot be read", ec.value());
+  if (entries != fs::directory_iterator() && !overwrite) {
+    if (!is_twolink_folder(clean))
+      throw InputError("output folder " + quoted(target) +
+                       " is not empty and not a twolink plan folder: refusing to replace it "
+                       "(--overwrite replaces it anyway)");
+    // A marker or an old summary.json does not make the user's own files twolink's.
+    const std::vector<std::string> foreign = foreign_entries(clean);
+    if (!foreign.empty()) {
+      constexpr std::size_t kNamed = 8;  // a message line, not a listing of thousands
+      std::string names;
+      for (std::size_t i = 0; i < std::min(foreign.size(), kNamed); ++i)
+        names += (i > 0 ? ", " : "") + foreign[i];
+      if (foreign.size() > kNamed)
+        names += " and " + std::to_string(foreign.size() - kNamed) + " more";
+      throw InputError("output folder " + quoted(target) + " holds files twolink did not write (" +
+                       names +
+                       "): refusing to replace it; move them out, or pass --overwrite to "
+                       "replace the folder and lose them");
+    }
+  }
   require_writable_folder(target, clean.parent_path());
   require_writable_folder(target, clean);  // its old content is removed
 }
@@ -193,8 +204,8 @@ void replace_folder(const fs::path& fresh, const fs::path& target, bool exchange
 }  // namespace detail
 
 void write_directory_atomically(const fs::path& target,
-                                const std::function<void(const fs::path&)>& write) {
-  check_output_folder(target);
+                                const std::function<void(const fs::path&)>& write, bool overwrite) {
+  check_output_folder(target, overwrite);
   const fs::path clean = normalized(target);
   std::error_code ec;
   fs::create_directories(clean.parent_path(), ec);

@@ -14,6 +14,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -135,6 +136,39 @@ struct DocumentScan : YAML::EventHandler {
 /// Documents a configuration may hold (one, then empty ones): bounds the scan.
 constexpr int kMaxDocuments = 64;
 
+// The documents of `text`, counted by events, a bounded number of them: yaml-cpp
+// 0.7's LoadAll never returns on a ',' outside [...] or {...} (it yields empty
+// documents without end, growing memory). Throws YAML::ParserException.
+DocumentScan scan_documents(const std::string& text) {
+  DocumentScan scan;
+  std::istringstream in{text};
+  YAML::Parser parser(in);
+  while (scan.documents <= kMaxDocuments && parser.HandleNextDocument(scan)) {
+  }
+  return scan;
+}
+
+// `text` with its control characters written as escapes (\n, \x01): a message
+// stays one line whatever the user typed.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (u < 0x20 || u == 0x7f) {
+      out += fmt::format("\\x{:02x}", u);
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 void read_tf(const Reader& r, const YAML::Node& node, PaperOptions& paper) {
   if (node.IsScalar() && node.Scalar() == "auto")
     paper.tf.reset();
@@ -149,17 +183,28 @@ namespace {
 // Sets root[k1][k2]...[kn] = VALUE for one "KEY=VALUE" override.
 void apply_override(YAML::Node& root, const std::string& assignment) {
   const auto fail = [&](const std::string& why) {
-    throw InputError("--set '" + assignment + "': " + why);
+    throw InputError("--set '" + printable(assignment) + "': " + why);
   };
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) fail("must be KEY=VALUE, e.g. arm.mb=2.5");
   const std::string key = assignment.substr(0, eq);
+  const auto control = std::find_if(key.begin(), key.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+  });
+  if (control != key.end())
+    fail("the key '" + printable(key) + "' holds a control character (" +
+         printable(std::string(1, *control)) + ")");
   YAML::Node value;
+  DocumentScan scan;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
+    scan = scan_documents(assignment.substr(eq + 1));
   } catch (const YAML::ParserException& e) {
     fail("the value is not YAML: " + e.msg);
   }
+  // YAML::Load keeps the first document: a second one would be dropped in silence.
+  if (scan.second_with_content || scan.documents > kMaxDocuments)
+    fail("the value must be one YAML document, but a second one starts after '---'");
   if (!value.IsDefined() || value.IsNull()) fail("the value is empty");
   std::vector<std::string> parts;
   for (std::size_t start = 0;;) {
@@ -206,17 +251,17 @@ Config parse_config(const std::string& text, const std::string& source, const st
   constexpr std::string_view kBom = "\xEF\xBB\xBF";
   const std::string_view body =
       std::string_view(text).substr(text.rfind(kBom, 0) == 0 ? kBom.size() : 0);
+  // Text from Python or a pipe has the bound a config file has.
+  if (text.size() > kMaxConfigBytes)
+    throw InputError(fmt::format("{} is {} bytes, more than the {} bytes ({} MiB) twolink reads "
+                                 "from a configuration",
+                                 source, text.size(), kMaxConfigBytes, kMaxConfigBytes / kMiB));
   YAML::Node root;
   DocumentScan scan;
   try {
+    // The root is loaded alone, the documents counted apart (scan_documents).
     root = YAML::Load(std::string(body));
-    // yaml-cpp 0.7's LoadAll never returns on a ',' outside [...] or {...}: it
-    // yields empty documents without end, growing memory. So the root is loaded
-    // alone and the documents are counted by events, a bounded number of them.
-    std::istringstream in{std::string(body)};
-    YAML::Parser parser(in);
-    while (scan.documents <= kMaxDocuments && parser.HandleNextDocument(scan)) {
-    }
+    scan = scan_documents(std::string(body));
   } catch (const YAML::ParserException& e) {
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }

@@ -299,8 +299,8 @@ std::vector<Figure> plan_figures(const PlanFolder& p) {
 
 /// Draws every figure of `p` into `out` (an empty folder).
 void draw_plan(const fs::path& gnuplot, const PlanFolder& p, const fs::path& out,
-               PlotResult& result) {
-  write_text(out / "style.gp", std::string(style_gp()));
+               const std::string& style, PlotResult& result) {
+  write_text(out / "style.gp", style);
   result.files.push_back("figures/style.gp");
   for (const auto& f : plan_figures(p)) draw(gnuplot, out, f, result, "figures/");
   if (!p.has_speed_fit())
@@ -324,13 +324,35 @@ void draw_plan(const fs::path& gnuplot, const PlanFolder& p, const fs::path& out
 
 }  // namespace figures
 
-PlotResult plot_plan_folder(const fs::path& dir) {
+namespace {
+
+// The folder's figures/style.gp, the user's edits and all; the built-in one where
+// there is none.
+std::string style_of(const fs::path& plan_dir) {
+  const fs::path file = plan_dir / "figures" / "style.gp";
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(file, ec))) return std::string(figures::style_gp());
+  return read_text(file, kMaxPlanFileBytes, "figure style");
+}
+
+}  // namespace
+
+PlotResult plot_plan_folder(const fs::path& dir, bool overwrite) {
   const PlanFolder p = read_plan_folder(dir);
   const fs::path gnuplot = require_gnuplot();
+  const std::string style = style_of(dir);
   PlotResult result;
   write_directory_atomically(
-      dir / "figures", [&](const fs::path& out) { figures::draw_plan(gnuplot, p, out, result); });
+      dir / "figures",
+      [&](const fs::path& out) { figures::draw_plan(gnuplot, p, out, style, result); }, overwrite);
   return result;
+}
+
+void keep_figure_style(const fs::path& from, const fs::path& to) {
+  const std::string style = style_of(from);
+  if (style == figures::style_gp()) return;
+  fs::create_directories(to / "figures");
+  write_text(to / "figures" / "style.gp", style);
 }
 
 }  // namespace twolink::io

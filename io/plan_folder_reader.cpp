@@ -18,7 +18,10 @@ namespace {
 
 json read_json(const fs::path& file) {
   try {
-    return json::parse(read_text(file));
+    // plan.json's "trajectory" repeats trajectory.csv: skipped, not built as a tree.
+    return json::parse(read_text(file), [](int depth, json::parse_event_t event, json& parsed) {
+      return !(depth == 1 && event == json::parse_event_t::key && parsed == "trajectory");
+    });
   } catch (const json::exception& e) {
     throw InputError(file.string() + ": " + e.what());
   }

@@ -11,6 +11,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <string_view>
+
 namespace twolink::io {
 
 namespace {
@@ -190,16 +193,49 @@ std::string iterations_csv(const PaperDetails& d) {
   return csv;
 }
 
+// plan.json: the figure data (plan_json), then the whole summary and every sample
+// (trajectory.csv's columns and rows), so that one file holds one plan: a reader
+// of several files by path during a re-plan may get two plans' files. Written as
+// text: a million samples as a JSON tree would take gigabytes.
+std::string whole_plan_json(const std::string& figure_data, const std::string& summary,
+                            const std::vector<Sample>& samples) {
+  std::string out = figure_data.substr(0, figure_data.rfind('}'));
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  out += ",\n  \"summary\": ";
+  for (std::size_t i = 0; i + 1 < summary.size(); ++i)  // without its final newline
+    out += summary[i] == '\n' ? std::string("\n  ") : std::string(1, summary[i]);
+  out += ",\n  \"trajectory\": {\n    \"columns\": [";
+  const std::string_view header = pf::kTrajectory.header;
+  for (std::size_t start = 0; start <= header.size();) {
+    const std::size_t comma = std::min(header.find(',', start), header.size());
+    out += fmt::format("{}\"{}\"", start == 0 ? "" : ", ", header.substr(start, comma - start));
+    start = comma + 1;
+  }
+  out += "],\n    \"rows\": [";
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Sample& q = samples[i];
+    out += fmt::format("{}\n      [{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}]",
+                       i == 0 ? "" : ",", q.t, q.phi[0], q.phi[1], q.dphi[0], q.dphi[1], q.ddphi[0],
+                       q.ddphi[1], q.dddphi[0], q.dddphi[1], q.tip[0], q.tip[1], q.speed,
+                       q.profile_speed ? fmt::format("{}", *q.profile_speed) : "null", q.tau[0],
+                       q.tau[1]);
+  }
+  out += "\n    ]\n  }\n}\n";
+  return out;
+}
+
 }  // namespace
 
 void write_plan_files(const std::filesystem::path& dir, const Result& r,
                       const std::vector<Sample>& samples, double rate) {
-  write_text(dir / pf::kSummary.name, summary_json(r, samples, rate));
+  const std::string summary = summary_json(r, samples, rate);
+  write_text(dir / pf::kSummary.name, summary);
   write_text(dir / pf::kTrajectory.name, trajectory_csv(samples));
   write_text(dir / pf::kKnots.name, knots_csv(r));
   if (const auto* d = r.paper()) write_text(dir / pf::kIterations.name, iterations_csv(*d));
   write_text(dir / pf::kWaypoints.name, waypoints_csv(joint_trajectory_points(r)));
   write_figure_data(dir, r, rate);
+  write_text(dir / pf::kPlan.name, whole_plan_json(plan_json(r, rate), summary, samples));
   write_text(dir / pf::kMarker, std::string("twolink ") + kVersion + "\n");
 }
 

@@ -5,9 +5,43 @@ namespace twolink::python {
 
 namespace {
 
-PyResult plan_config(const io::Config& c) {
+// Time between two checks for signals: Ctrl-C is answered within this, and the
+// GIL is taken at most this often from a long plan.
+constexpr auto kSignalCheckInterval = std::chrono::milliseconds(20);
+
+// A stop_requested hook for a plan on the main thread (the GIL released): true once
+// Python's signal handlers raised (Ctrl-C: KeyboardInterrupt, left pending for
+// raise_pending).
+struct SignalCheck {
+  std::chrono::steady_clock::time_point next = std::chrono::steady_clock::now();
+  bool raised = false;
+  bool operator()() {
+    const auto now = std::chrono::steady_clock::now();
+    if (raised || now < next) return raised;
+    next = now + kSignalCheckInterval;
+    const py::gil_scoped_acquire gil;
+    raised = PyErr_CheckSignals() != 0;
+    return raised;
+  }
+};
+
+// Plans with Python's signals checked between rounds and iterations; a signal's
+// exception (KeyboardInterrupt) is raised instead of returning the cancelled plan.
+PyResult plan_checked(const Problem& problem, const MethodOptions& options) {
   PyResult out;
-  out.r = plan(c.problem, c.method);
+  auto check = std::make_shared<SignalCheck>();
+  MethodOptions checked = options;
+  checked.stop_requested = [check] { return (*check)(); };
+  {
+    const py::gil_scoped_release release;
+    out.r = plan(problem, checked);
+  }
+  if (check->raised) throw py::error_already_set();
+  return out;
+}
+
+PyResult plan_config(const io::Config& c) {
+  PyResult out = plan_checked(c.problem, c.method);
   out.rate = c.output.rate;
   out.joints = c.joints;
   return out;
@@ -26,14 +60,22 @@ std::vector<PyResult> plan_many(const std::vector<io::Config>& configs, std::opt
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::atomic<bool> failed{false};
+  std::atomic<bool> stop{false};  // Ctrl-C: every worker ends its plan and takes no other
+  bool interrupted = false;
   {
-    py::gil_scoped_release release;
+    const py::gil_scoped_release release;
+    std::mutex mutex;
+    std::condition_variable finished;
+    std::size_t running = n_threads;
     auto work = [&](std::exception_ptr& mine) {
       try {
         Planner planner;  // one workspace per thread, reused for every plan
-        for (std::size_t i = next++; i < configs.size() && !failed; i = next++) {
+        MethodOptions options;
+        for (std::size_t i = next++; i < configs.size() && !failed && !stop; i = next++) {
           const io::Config& c = configs[i];
-          planner.plan(c.problem, c.method, results[i].r);
+          options = c.method;
+          options.stop_requested = [&stop] { return stop.load(); };
+          planner.plan(c.problem, options, results[i].r);
           results[i].rate = c.output.rate;
           results[i].joints = c.joints;
         }
@@ -41,15 +83,32 @@ std::vector<PyResult> plan_many(const std::vector<io::Config>& configs, std::opt
         mine = std::current_exception();
         failed = true;
       }
+      const std::lock_guard lock(mutex);
+      --running;
+      finished.notify_one();
     };
     std::vector<std::exception_ptr> errs(n_threads);
     std::vector<std::thread> pool;
-    for (std::size_t k = 1; k < n_threads; ++k) pool.emplace_back(work, std::ref(errs[k]));
-    work(errs[0]);
+    for (std::size_t k = 0; k < n_threads; ++k) pool.emplace_back(work, std::ref(errs[k]));
+    // Only the main thread runs Python's signal handlers: it waits, checking them.
+    std::unique_lock lock(mutex);
+    while (!finished.wait_for(lock, kSignalCheckInterval, [&] { return running == 0; })) {
+      lock.unlock();
+      {
+        const py::gil_scoped_acquire gil;
+        if (!interrupted && PyErr_CheckSignals() != 0) {
+          interrupted = true;
+          stop = true;
+        }
+      }
+      lock.lock();
+    }
+    lock.unlock();
     for (auto& t : pool) t.join();
     for (auto& e : errs)
       if (e && !failure) failure = e;
   }
+  if (interrupted) throw py::error_already_set();
   if (failure) std::rethrow_exception(failure);
   if (errors == "raise")
     for (std::size_t i = 0; i < results.size(); ++i)
@@ -101,17 +160,12 @@ void bind_config(py::module_& m) {
 
 void bind_planning(py::module_& m) {
   // --- Planning -----------------------------------------------------------------
-  m.def("plan", &plan_config, arg("config"), py::call_guard<py::gil_scoped_release>(),
-        "Plans a configuration with its method (the GIL is released). Raises InputError.");
-  m.def(
-      "plan",
-      [](const Problem& problem, const MethodOptions& options) {
-        PyResult out;
-        out.r = plan(problem, options);
-        return out;
-      },
-      arg("problem"), arg("options") = MethodOptions{}, py::call_guard<py::gil_scoped_release>(),
-      "Plans a Problem with MethodOptions (or a Method). Raises InputError.");
+  m.def("plan", &plan_config, arg("config"),
+        "Plans a configuration with its method (the GIL is released). Raises InputError; "
+        "Ctrl-C raises KeyboardInterrupt.");
+  m.def("plan", &plan_checked, arg("problem"), arg("options") = MethodOptions{},
+        "Plans a Problem with MethodOptions (or a Method). Raises InputError; Ctrl-C raises "
+        "KeyboardInterrupt.");
   m.def("plan_many", &plan_many, arg("configs"), arg("threads") = py::none(),
         arg("errors") = "raise",
         "Plans every configuration on a pool of `threads` std::threads (default: hardware "
@@ -119,7 +173,7 @@ void bind_planning(py::module_& m) {
         "one Planner each, the GIL released; results in order. errors='raise' raises InputError "
         "for the "
         "first invalid configuration ('configs[i]: message'); 'status' returns it as the result's "
-        "status.");
+        "status. Ctrl-C stops every worker and raises KeyboardInterrupt.");
   m.def(
       "joint_trajectory_points_check",
       [](const PyResult& p, int samples) {

@@ -18,11 +18,14 @@ void bind_problem(py::module_& m) {
       .value("paper", LinearScalingVariant::paper)
       .value("tight", LinearScalingVariant::tight);
   py::enum_<StatusCode>(m, "StatusCode",
-                        "Outcome of planning: ok, invalid_input, limits_exceeded, infeasible.")
+                        "Outcome of planning: ok, invalid_input, limits_exceeded, infeasible, "
+                        "not_converged, cancelled (a KeyboardInterrupt is raised instead).")
       .value("ok", StatusCode::ok)
       .value("invalid_input", StatusCode::invalid_input)
       .value("limits_exceeded", StatusCode::limits_exceeded)
-      .value("infeasible", StatusCode::infeasible);
+      .value("infeasible", StatusCode::infeasible)
+      .value("not_converged", StatusCode::not_converged)
+      .value("cancelled", StatusCode::cancelled);
 
   // --- Problem ------------------------------------------------------------------
   py::class_<ArmParams> arm(

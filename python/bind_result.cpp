@@ -168,6 +168,8 @@ void bind_result(py::module_& m) {
                  c = ddphi.mutable_unchecked<2>(), d = dddphi.mutable_unchecked<2>();
             State s;
             for (py::ssize_t i = 0; i < n; ++i) {
+              if (std::isnan(t(i)))
+                throw InputError("state: times[" + std::to_string(i) + "] is nan");
               p.r.at_time(t(i), s);
               for (py::ssize_t j = 0; j < 2; ++j) {
                 a(i, j) = s.phi[j];

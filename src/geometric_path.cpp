@@ -158,6 +158,25 @@ void GeometricPath::add(Segment segment) {
   segments_.push_back(std::move(segment));
 }
 
+namespace {
+
+// A segment shorter than this fraction of its ends' coordinates is round-off of
+// them: knots that close make the joint splines swing between them, and no
+// refinement meets a tolerance there.
+constexpr double kMinSegmentRatio = 1e-9;
+
+void require_resolvable(const std::string& item, const Segment& s) {
+  const double scale = std::max(s.from.cwiseAbs().maxCoeff(), s.to.cwiseAbs().maxCoeff());
+  const double shortest = kMinSegmentRatio * scale;
+  if (s.length >= shortest) return;
+  throw InputError(item + " is " + num(s.length) + " m long (from y=" + num(s.from[0]) +
+                   ", z=" + num(s.from[1]) + " to y=" + num(s.to[0]) + ", z=" + num(s.to[1]) +
+                   "), shorter than " + num(shortest) + " m (" + num(kMinSegmentRatio) +
+                   " of its coordinates): a degenerate segment; remove it or make it longer");
+}
+
+}  // namespace
+
 GeometricPath GeometricPath::from_segments(const Vec2& start,
                                            const std::vector<SegmentSpec>& specs) {
   detail::require_finite("path.start[0]", start[0]);
@@ -203,6 +222,7 @@ GeometricPath GeometricPath::from_segments(const Vec2& start,
       pieces = static_cast<int>(
           std::ceil(std::abs(s.theta1 - s.theta0) / kInitialArcPiece - kPieceRounding));
     }
+    require_resolvable(item, s);
     const double base = path.length();
     for (int q = 1; q <= pieces; ++q) {
       const double u = s.length * q / pieces;
@@ -236,6 +256,7 @@ GeometricPath GeometricPath::from_arcs(const std::vector<EllipticalArc>& arcs) {
     const double base = path.length();
     path.add(s);
     const Segment& added = path.segments_.back();
+    require_resolvable("path.arcs[" + std::to_string(a) + "]", added);
     for (int k = 1; k <= arc.intervals; ++k) {
       const double theta = added.theta0 + (added.theta1 - added.theta0) * k / arc.intervals;
       path.knot_sigma_.push_back(k == arc.intervals ? path.length()

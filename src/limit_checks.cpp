@@ -2,6 +2,8 @@
 
 #include "check.hpp"
 
+#include <twolink/dynamics.hpp>
+
 namespace twolink::detail {
 
 LimitChecks check_limits(const Maxima& maxima, const std::optional<Vec2>& max_torque,
@@ -73,6 +75,22 @@ void finish_limit_checks(Result& result, double tolerance) {
   } else {
     result.status = {StatusCode::limits_exceeded, "limits exceeded: " + exceeded};
   }
+}
+
+std::optional<std::string> gravity_at_rest_excess(const Problem& problem, const Vec2& phi,
+                                                  std::size_t knot) {
+  if (!problem.limits.torque) return std::nullopt;
+  const auto a = dynamics_coefficients(problem.arm, phi);
+  const Vec2 g(a.a14 * problem.arm.g, a.a24 * problem.arm.g);
+  for (int j = 0; j < 2; ++j) {
+    if (std::abs(g[j]) <= (*problem.limits.torque)[j]) continue;
+    const Vec2 tip = forward_kinematics(problem.arm, phi);
+    return "limits.torque of joint " + std::to_string(j + 1) + " (" +
+           num((*problem.limits.torque)[j]) + " N m) cannot hold the arm at rest at knot " +
+           std::to_string(knot + 1) + " (y=" + num(tip[0]) + ", z=" + num(tip[1]) +
+           "): gravity needs " + num(std::abs(g[j])) + " N m";
+  }
+  return std::nullopt;
 }
 
 }  // namespace twolink::detail

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <twolink/limits.hpp>
+#include <twolink/problem.hpp>
 #include <twolink/result.hpp>
 
 #include <optional>
@@ -26,5 +27,12 @@ std::string exceeded_limits(const LimitChecks& checks, const Maxima& maxima,
 /// may have stored a tighter bound already), result.limits and result.status
 /// (ok or limits_exceeded) from the maxima.
 void finish_limit_checks(Result& result, double tolerance);
+
+/// Every method starts and ends at rest: where holding the arm still at knot
+/// `knot` (angles `phi`) needs more torque than limits.torque gives, no motion
+/// exists. The message names the joint, the limit, the knot, the tip and the
+/// gravity torque; nullopt where the limits suffice or there are none.
+std::optional<std::string> gravity_at_rest_excess(const Problem& problem, const Vec2& phi,
+                                                  std::size_t knot);
 
 }  // namespace twolink::detail

@@ -56,6 +56,19 @@ double rescale_factor(const TrajectoryPeaks& peaks, const Problem& problem,
   return std::max({1.0, velocity, std::sqrt(acceleration), tip});
 }
 
+// The limit whose factor made the linearly scaled motion last `duration`.
+std::string too_long_message(const Problem& problem, const LinearScaling& linear, double duration) {
+  const std::string takes =
+      " makes the motion take " + num(duration) + " s, more than " + num(kMaxTf) + " s";
+  if (problem.speed_limit && linear.lambda3 >= std::max(linear.lambda1, linear.lambda2))
+    return "speed_limit " + num(*problem.speed_limit) + " m/s" + takes + ": raise speed_limit";
+  const bool velocity = linear.lambda1 >= linear.lambda2;
+  return std::string(velocity ? "limits.velocity" : "limits.acceleration") + " [" +
+         num(velocity ? problem.limits.velocity[0] : problem.limits.acceleration[0]) + ", " +
+         num(velocity ? problem.limits.velocity[1] : problem.limits.acceleration[1]) + "]" + takes +
+         ": raise the limits";
+}
+
 }  // namespace
 
 void plan_paper(const Problem& problem, const PaperOptions& options, PlannerWorkspace& ws,
@@ -71,6 +84,15 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PlannerWork
   d.initial_tf = options.tf.value_or(kAutoInitialTf);
   // 1. Inverse kinematics of the knots (eqs. 4-7).
   result.knot_angles = inverse_kinematics(problem.arm, problem.knots, problem.elbow);
+  // The motion starts and ends at rest: gravity beyond a torque limit there admits
+  // no motion, for this method as for every other.
+  for (const std::size_t k : {std::size_t{0}, problem.knots.size() - 1}) {
+    if (auto why = gravity_at_rest_excess(problem, result.knot_angles[k], k)) {
+      result.status = {StatusCode::infeasible, std::move(*why)};
+      result.details = std::move(d);
+      return;
+    }
+  }
   // 2. Clamped splines on evenly spaced knot times (eq. 8).
   d.initial = JointTrajectory(uniform_knot_times(problem.knots.size(), d.initial_tf),
                               result.knot_angles, ws.trajectory);
@@ -85,6 +107,10 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PlannerWork
   }
   if (!options.tf)
     d.linear.lambda = std::max({d.linear.lambda1, d.linear.lambda2, d.linear.lambda3});
+  // Before the splines are refitted on it: a duration beyond kMaxTf names the
+  // limit that sets it, not the profile fitted later.
+  if (!(d.linear.lambda * d.initial.duration() <= kMaxTf))
+    throw InputError(too_long_message(problem, d.linear, d.linear.lambda * d.initial.duration()));
   // The spline refitted on lambda t is the old one in t / lambda (method.md 3).
   d.scaled = d.initial.time_scaled(d.linear.lambda);
   // 4. Nonlinear time scaling towards the profile (eqs. 16-21).

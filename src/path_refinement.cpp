@@ -17,16 +17,24 @@ namespace {
 // A profile breakpoint this close to a knot [m of arc length] takes that knot
 // instead of a new one a hair away (which would make the splines stiff there).
 constexpr double kSameKnot = 1e-9;
-// Samples per knot interval for the deviation, before the peaks are refined.
+// Samples per knot interval for the deviation, before the peaks are refined: at
+// least kIntervalSamples, one per kDeviationSampleAngle of joint motion, at most
+// kMaxIntervalSamples (the result's maxima sample their pieces alike).
 constexpr int kIntervalSamples = 32;
+constexpr double kDeviationSampleAngle = 0.02;  // [rad]
+constexpr int kMaxIntervalSamples = 1 << 14;
 // An interval within this many of its own lengths of a corner is "at" it.
 constexpr double kNearCorner = 4.0;
 
-Vec2 cubic_point(const std::array<CubicSpline, 2>& splines, std::size_t piece, double x) {
+// By reference: a copy of the splines per evaluation made a refinement round
+// O(N^2) (minutes at 4000 knots).
+Vec2 cubic_point(const CubicSpline& joint1, const CubicSpline& joint2, std::size_t piece,
+                 double x) {
   Vec2 phi;
+  const std::array<const CubicSpline*, 2> splines = {&joint1, &joint2};
   for (std::size_t j = 0; j < 2; ++j) {
-    const auto& c = splines[j].coefficients()[piece];
-    const double u = x - splines[j].x()[piece];
+    const auto& c = splines[j]->coefficients()[piece];
+    const double u = x - splines[j]->x()[piece];
     phi[static_cast<Eigen::Index>(j)] = ((c[0] * u + c[1]) * u + c[2]) * u + c[3];
   }
   return phi;
@@ -90,25 +98,70 @@ Problem with_knot_profile(const Problem& problem) {
   return p;
 }
 
+void validate_tolerance(const Problem& problem) {
+  if (!problem.geometry || !problem.tolerance) return;
+  const double reach = problem.arm.l1 + problem.arm.l2;
+  const double floor = kMinRelativeTolerance * reach;
+  if (*problem.tolerance >= floor) return;
+  throw InputError("path.tolerance " + num(*problem.tolerance) + " m is below " + num(floor) +
+                   " m, " + num(kMinRelativeTolerance) + " of the arm's reach l1 + l2 = " +
+                   num(reach) + " m: deviations that small are round-off; raise path.tolerance");
+}
+
 Vec2 interval_tip(const Result& result, std::size_t interval, double r) {
   const ArmParams& arm = result.problem.arm;
   if (const auto* d = result.paper()) {
     const auto& t = d->final.knot_times();
     const double x = t[interval] + r * (t[interval + 1] - t[interval]);
-    return forward_kinematics(arm,
-                              cubic_point({d->final.joint(0), d->final.joint(1)}, interval, x));
+    return forward_kinematics(arm, cubic_point(d->final.joint(0), d->final.joint(1), interval, x));
   }
   const auto* d = result.optimal();
   const auto& s = d->knot_s;
   const double x = s[interval] + r * (s[interval + 1] - s[interval]);
-  return forward_kinematics(arm, cubic_point(d->path, interval, x));
+  return forward_kinematics(arm, cubic_point(d->path[0], d->path[1], interval, x));
 }
+
+namespace {
+
+// The joint motion over piece i of a spline [rad]: max |phi'| on it (a quadratic's
+// ends and vertex) times its length, a bound on how far it turns.
+double piece_turn(const CubicSpline& spline, std::size_t i) {
+  const auto& c = spline.coefficients()[i];
+  const double h = spline.x()[i + 1] - spline.x()[i];
+  const auto d1 = [&](double u) { return std::abs((3.0 * c[0] * u + 2.0 * c[1]) * u + c[2]); };
+  double top = std::max(d1(0.0), d1(h));
+  if (c[0] != 0.0) {
+    const double vertex = -c[1] / (3.0 * c[0]);
+    if (vertex > 0.0 && vertex < h) top = std::max(top, d1(vertex));
+  }
+  return top * h;
+}
+
+double interval_turn(const Result& result, std::size_t interval) {
+  if (const auto* d = result.paper())
+    return std::max(piece_turn(d->final.joint(0), interval),
+                    piece_turn(d->final.joint(1), interval));
+  const auto* d = result.optimal();
+  return std::max(piece_turn(d->path[0], interval), piece_turn(d->path[1], interval));
+}
+
+}  // namespace
 
 double interval_deviation(const Result& result, const GeometricPath& geometry,
                           std::size_t interval) {
   const auto f = [&](double r) { return geometry.distance(interval_tip(result, interval, r)); };
-  const double peak = sampled_max<kIntervalSamples>(f, 0.0, 1.0);
-  return peak * (1.0 + kDeviationMargin);
+  // At least kIntervalSamples, and one sample per kDeviationSampleAngle of joint
+  // motion: an interval the speed fit stretched (4000 s against a few seconds
+  // elsewhere) sweeps far, and its deviation peak hid between 33 samples (10 %).
+  const double wanted = std::ceil(interval_turn(result, interval) / kDeviationSampleAngle);
+  const auto n = static_cast<std::size_t>(
+      std::clamp(wanted, double{kIntervalSamples}, double{kMaxIntervalSamples}));
+  std::vector<double> r(n + 1), value(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) {
+    r[k] = static_cast<double>(k) / static_cast<double>(n);
+    value[k] = f(r[k]);
+  }
+  return refine_sampled_peaks(f, r, value) * (1.0 + kDeviationMargin);
 }
 
 namespace {

@@ -41,6 +41,15 @@ double interval_deviation(const Result& result, const GeometricPath& geometry,
 void plan_on_geometry(const Problem& problem, const PlanMethod& plan_method,
                       const std::function<void(const Result&)>& check_round, Result& result);
 
+/// Smallest path.tolerance, relative to the arm's reach l1 + l2: below it the
+/// deviation is round-off of the kinematics and of the distance (about 1e-13 m
+/// for ellipses), and the refinement would run out of knots chasing it.
+inline constexpr double kMinRelativeTolerance = 1e-9;
+
+/// Throws InputError when a problem with a geometry has a tolerance below
+/// kMinRelativeTolerance x (l1 + l2), stating both.
+void validate_tolerance(const Problem& problem);
+
 /// Knot budget of the refinement: the methods stay fast (both are O(N)).
 inline constexpr std::size_t kMaxKnots = 4000;
 /// Rounds of the refinement: each halves the offending intervals.

@@ -6,6 +6,7 @@
 #include "methods.hpp"
 #include "path_refinement.hpp"
 #include "position_limits.hpp"
+#include "stop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,6 +36,7 @@ std::string_view to_string(StatusCode code) {
     case StatusCode::limits_exceeded: return "limits_exceeded";
     case StatusCode::infeasible: return "infeasible";
     case StatusCode::not_converged: return "not_converged";
+    case StatusCode::cancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -72,6 +74,7 @@ void validate(const Problem& problem) {
   if (problem.profile && problem.arc_length_profile)
     throw InputError("speed_profile: give it by knot or by arc_length, not both");
   if (problem.tolerance) detail::require_positive("path.tolerance", *problem.tolerance);
+  detail::validate_tolerance(problem);
   if (problem.speed_limit) detail::require_positive("speed_limit", *problem.speed_limit);
   if (problem.geometry) {
     // The knots must be the geometry's own (the planner refines them together).
@@ -137,6 +140,7 @@ Problem capped(Problem p) {
 void plan_branch(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
                  Result& result) {
   const detail::PlanMethod method = [&](const Problem& p, Result& r) {
+    detail::check_stop("between the refinement rounds of the geometric path");
     switch (options.method) {
       case Method::paper: detail::plan_paper(p, options.paper, ws, r); return;
       case Method::optimal: detail::plan_optimal(p, options.optimal, ws, r); return;
@@ -181,11 +185,24 @@ void run(const Problem& problem, const MethodOptions& options, detail::PlannerWo
   }
 }
 
+// The result of a plan whose stop_requested hook ended it.
+void cancelled(const Problem& problem, const MethodOptions& options, const detail::Cancelled& c,
+               Result& result) {
+  result = Result{};
+  result.method = options.method;
+  result.problem = problem;
+  result.status = {StatusCode::cancelled,
+                   "stopped: stop_requested returned true " + c.where + "; nothing planned"};
+}
+
 }  // namespace
 
 Status Planner::plan(const Problem& problem, const MethodOptions& options, Result& result) {
+  const detail::StopScope scope(options.stop_requested);
   try {
     run(problem, options, *workspace_, result);
+  } catch (const detail::Cancelled& c) {
+    cancelled(problem, options, c, result);
   } catch (const InputError& e) {
     result = Result{};
     result.method = options.method;
@@ -196,9 +213,14 @@ Status Planner::plan(const Problem& problem, const MethodOptions& options, Resul
 }
 
 Result plan(const Problem& problem, const MethodOptions& options) {
+  const detail::StopScope scope(options.stop_requested);
   detail::PlannerWorkspace ws;
   Result result;
-  run(problem, options, ws, result);
+  try {
+    run(problem, options, ws, result);
+  } catch (const detail::Cancelled& c) {
+    cancelled(problem, options, c, result);
+  }
   return result;
 }
 

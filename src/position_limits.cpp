@@ -80,7 +80,9 @@ void check_position_limits(const Result& r) {
                  : "above its upper limit " + num(range[1])) +
           " rad, between knots " + std::to_string(i + 1) + " and " + std::to_string(i + 2) +
           " (of " + std::to_string(r.problem.knots.size()) + ")" + " at tip (y=" + num(tip[0]) +
-          ", z=" + num(tip[1]) + ") and t = " + num(t) + " s");
+          ", z=" + num(tip[1]) + ") and t = " + num(t) +
+          " s (the angle as planned, not taken modulo 2 pi: the shoulder angle runs on "
+          "continuously from the first knot's)");
     }
   }
 }

@@ -199,6 +199,9 @@ void Result::at_time(double t, State& out) const {
 }
 
 State Result::state(double t) const {
+  // at_time answers NaN with the start state, never throwing; here that would be
+  // a quietly wrong value.
+  if (std::isnan(t)) throw InputError("state: the time t must be a number, got nan");
   State s;
   at_time(t, s);
   return s;

@@ -5,6 +5,7 @@
 #include "check.hpp"
 #include "multiversion.hpp"
 #include "rest_spline.hpp"
+#include "stop.hpp"
 
 #include <Eigen/Core>
 
@@ -199,6 +200,7 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
     intervals[i] = initial_knot_times[i + 1] - initial_knot_times[i];
   KnotSpeedEvaluator evaluator(arm, knot_angles);
   for (int k = 0;; ++k) {
+    detail::check_stop("between the speed-fit iterations");
     const std::span<double> times(result.knots.col(Eigen::Index{2} * k).data(), n);
     const std::span<double> speed(times.data() + n, n);
     // From the intervals: the solve need not wait for the running sum of the times.

@@ -60,6 +60,11 @@ if(TWOLINK_BUILD_APP)
   target_compile_definitions(test_cli_outputs PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
   add_dependencies(test_cli_outputs twolink_cli)
 
+  twolink_add_test(test_cli_robust)
+  target_link_libraries(test_cli_robust PRIVATE twolink_io nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_cli_robust PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
+  add_dependencies(test_cli_robust twolink_cli)
+
   twolink_add_test(test_plan_folder)
   target_link_libraries(test_plan_folder PRIVATE twolink_io nlohmann_json::nlohmann_json)
 
@@ -104,4 +109,6 @@ endif()
 twolink_add_test(test_campaign)
 
 twolink_add_test(test_regressions)
+twolink_add_test(test_robust)
+target_link_libraries(test_robust PRIVATE twolink_io)
 target_link_libraries(test_regressions PRIVATE twolink_io)

@@ -46,7 +46,8 @@ inline bool known_status(StatusCode code) {
     case StatusCode::invalid_input:
     case StatusCode::limits_exceeded:
     case StatusCode::infeasible:
-    case StatusCode::not_converged: return true;
+    case StatusCode::not_converged:
+    case StatusCode::cancelled: return true;
   }
   return false;
 }

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -87,12 +88,12 @@ class Csv : public IoTest {};
 
 TEST_F(AtomicDir, KillBetweenRenamesLeavesOldOrNew) {
   const fs::path dir = root_ / "plan";
-  write_plan(dir, "old.txt");
+  write_plan(dir, "knots.csv");
   // A run killed while it writes: the old folder stays, its temporary is left behind.
   const pid_t child = ::fork();
   if (child == 0) {
     io::write_directory_atomically(dir, [](const fs::path& tmp) {
-      io::write_text(tmp / "new.txt", "half\n");
+      io::write_text(tmp / "trajectory.csv", "half\n");
       ::kill(::getpid(), SIGKILL);
     });
     ::_exit(0);
@@ -102,27 +103,27 @@ TEST_F(AtomicDir, KillBetweenRenamesLeavesOldOrNew) {
   ASSERT_TRUE(WIFSIGNALED(status));
   const fs::path stale = root_ / ("plan.tmp-" + std::to_string(child));
   ASSERT_TRUE(fs::exists(stale / io::kTempMarker));
-  EXPECT_EQ(names(dir), (std::vector<std::string>{".twolink-plan", "old.txt"}));
+  EXPECT_EQ(names(dir), (std::vector<std::string>{".twolink-plan", "knots.csv"}));
   // The next run replaces the folder and removes the dead run's temporary.
-  write_plan(dir, "new.txt");
-  EXPECT_EQ(names(dir), (std::vector<std::string>{".twolink-plan", "new.txt"}));
+  write_plan(dir, "trajectory.csv");
+  EXPECT_EQ(names(dir), (std::vector<std::string>{".twolink-plan", "trajectory.csv"}));
   EXPECT_EQ(names(root_), (std::vector<std::string>{"plan"}));
 }
 
 TEST_F(AtomicDir, ExchangeLeavesTheNewContentAndNoLeftovers) {
   const fs::path dir = root_ / "plan";
-  write_plan(dir, "first.txt");
-  write_plan(dir, "second.txt");
-  EXPECT_EQ(names(dir), (std::vector<std::string>{".twolink-plan", "second.txt"}));
-  EXPECT_EQ(slurp(dir / "second.txt"), "second.txt\n");
+  write_plan(dir, "waypoints.csv");
+  write_plan(dir, "plan.json");
+  EXPECT_EQ(names(dir), (std::vector<std::string>{".twolink-plan", "plan.json"}));
+  EXPECT_EQ(slurp(dir / "plan.json"), "plan.json\n");
   EXPECT_EQ(names(root_), (std::vector<std::string>{"plan"}));
 }
 
 TEST_F(AtomicDir, FallbackWithoutExchangeReplacesTheFolder) {
-  put("plan/old.txt", "old");
-  put("fresh/new.txt", "new");
+  put("plan/knots.csv", "old");
+  put("fresh/trajectory.csv", "new");
   io::detail::replace_folder(root_ / "fresh", root_ / "plan", false);
-  EXPECT_EQ(names(root_ / "plan"), (std::vector<std::string>{"new.txt"}));
+  EXPECT_EQ(names(root_ / "plan"), (std::vector<std::string>{"trajectory.csv"}));
   EXPECT_EQ(names(root_), (std::vector<std::string>{"plan"}));
 }
 
@@ -137,7 +138,7 @@ TEST_F(AtomicDir, StaleTemporaryOfADeadRunIsRemoved) {
 TEST_F(AtomicDir, TemporaryOfALiveRunIsLeftAlone) {
   const std::string live = std::to_string(::getppid());
   put("plan.tmp-" + live + "/" + io::kTempMarker, "");
-  write_plan(root_ / "plan", "new.txt");
+  write_plan(root_ / "plan", "trajectory.csv");
   EXPECT_TRUE(fs::exists(root_ / ("plan.tmp-" + live)));
 }
 
@@ -152,11 +153,11 @@ TEST_F(AtomicDir, FoldersThatAreNotTwolinksTemporariesAreLeftAlone) {
 }
 
 TEST_F(AtomicDir, WriteThatThrowsLeavesTheTargetUntouched) {
-  write_plan(root_ / "plan", "old.txt");
+  write_plan(root_ / "plan", "knots.csv");
   EXPECT_THROW(io::write_directory_atomically(root_ / "plan",
                                               [](const fs::path&) { throw InputError("bad"); }),
                InputError);
-  EXPECT_EQ(names(root_ / "plan"), (std::vector<std::string>{".twolink-plan", "old.txt"}));
+  EXPECT_EQ(names(root_ / "plan"), (std::vector<std::string>{".twolink-plan", "knots.csv"}));
   EXPECT_EQ(names(root_), (std::vector<std::string>{"plan"}));
 }
 
@@ -170,10 +171,79 @@ TEST_F(OutputFolder, NotEmptyAndNotTwolinksIsRefusedAndUntouched) {
   const auto message = input_error_message(
       [&] { io::write_directory_atomically(dir, [&](const fs::path&) { called = true; }); });
   EXPECT_EQ(message, "output folder '" + dir.string() +
-                         "' is not empty and not a twolink plan folder: refusing to replace it");
+                         "' is not empty and not a twolink plan folder: refusing to replace it "
+                         "(--overwrite replaces it anyway)");
   EXPECT_FALSE(called);
   EXPECT_EQ(slurp(dir / "chapter1.tex"), "precious");
   EXPECT_EQ(names(root_), (std::vector<std::string>{"thesis"}));
+}
+
+// A re-plan deleted notes.txt and the edited figures/style.gp of a plan folder; a
+// stray summary.json holding twolink_version got a thesis.tex beside it deleted.
+TEST_F(OutputFolder, UserFilesInAPlanFolderAreNamedAndKept) {
+  write_plan(root_ / "pf", "summary.json");
+  put("pf/notes.txt", "mine");
+  put("pf/figures/style.gp", "set grid\n");  // twolink's own name
+  put("pf/figures/my_plot.gp", "plot x\n");
+  bool called = false;
+  const auto message = input_error_message([&] {
+    io::write_directory_atomically(root_ / "pf", [&](const fs::path&) { called = true; });
+  });
+  EXPECT_EQ(message,
+            "output folder '" + (root_ / "pf").string() +
+                "' holds files twolink did not write (figures/my_plot.gp, notes.txt): "
+                "refusing to replace it; move them out, or pass --overwrite to replace the "
+                "folder and lose them");
+  EXPECT_FALSE(called);
+  EXPECT_EQ(slurp(root_ / "pf" / "notes.txt"), "mine");
+
+  put("thesis/summary.json", R"({"twolink_version": "0.2.0"})");
+  put("thesis/thesis.tex", "precious");
+  EXPECT_THAT(input_error_message([&] { io::check_output_folder(root_ / "thesis"); }),
+              HasSubstr("holds files twolink did not write (thesis.tex)"));
+  EXPECT_EQ(slurp(root_ / "thesis" / "thesis.tex"), "precious");
+
+  // --overwrite replaces it anyway.
+  io::write_directory_atomically(
+      root_ / "thesis", [](const fs::path& tmp) { io::write_text(tmp / "knots.csv", ""); }, true);
+  EXPECT_EQ(names(root_ / "thesis"), (std::vector<std::string>{".twolink-plan", "knots.csv"}));
+}
+
+TEST_F(OutputFolder, EveryFileOfTwolinksCommandsIsItsOwn) {
+  for (const char* f : {"summary.json",
+                        "plan.json",
+                        "trajectory.csv",
+                        "knots.csv",
+                        "iterations.csv",
+                        "initial_trajectory.csv",
+                        "iteration_knots.csv",
+                        "waypoints.csv",
+                        "joint_trajectory.yaml",
+                        "viewer.html",
+                        "simulation.csv",
+                        "simulation.json",
+                        "simulation/anything.csv",
+                        ".twolink-plan",
+                        "figures/style.gp",
+                        "figures/path.png",
+                        "figures/joint_jerks.svg",
+                        "figures/tip_speed.gp",
+                        "figures/tip_speed.dat",
+                        "figures/motion.gif"})
+    put(std::string("pf/") + f, "");
+  EXPECT_TRUE(io::foreign_entries(root_ / "pf").empty());
+  EXPECT_NO_THROW(io::check_output_folder(root_ / "pf"));
+  EXPECT_NO_THROW(io::check_output_folder(root_ / "pf" / "figures"));
+  put("pf/figures/path.pdf", "");  // no figure twolink draws
+  EXPECT_EQ(io::foreign_entries(root_ / "pf"), (std::vector<std::string>{"figures/path.pdf"}));
+  EXPECT_EQ(io::foreign_entries(root_ / "pf" / "figures"), (std::vector<std::string>{"path.pdf"}));
+  // `twolink paper -o`: three plan folders, their figures, report.md.
+  for (const char* f : {"paper-61/summary.json", "paper-121/figures/path.png",
+                        "optimal-61/knots.csv", "figures/error_norm_61_121.png", "report.md"})
+    put(std::string("paper/") + f, "");
+  EXPECT_TRUE(io::foreign_entries(root_ / "paper").empty());
+  put("paper/paper-61/report.md", "");
+  EXPECT_EQ(io::foreign_entries(root_ / "paper"), (std::vector<std::string>{"paper-61/report.md"}));
 }
 
 TEST_F(OutputFolder, EmptyOrAnOldPlanFolderIsReplaced) {
@@ -185,8 +255,8 @@ TEST_F(OutputFolder, EmptyOrAnOldPlanFolderIsReplaced) {
   EXPECT_NO_THROW(io::check_output_folder(root_ / "old" / "figures"));    // an old plan's figures
   put("paper/paper-61/summary.json", R"({"twolink_version": "0.0.9"})");  // `twolink paper -o`
   EXPECT_NO_THROW(io::check_output_folder(root_ / "paper"));
-  write_plan(root_ / "old", "new.txt");
-  EXPECT_EQ(names(root_ / "old"), (std::vector<std::string>{".twolink-plan", "new.txt"}));
+  write_plan(root_ / "old", "trajectory.csv");
+  EXPECT_EQ(names(root_ / "old"), (std::vector<std::string>{".twolink-plan", "trajectory.csv"}));
 }
 
 TEST_F(OutputFolder, DotDotDotEmptyAndRootAreRefused) {
@@ -206,8 +276,8 @@ TEST_F(OutputFolder, DanglingSymlinkIsRefused) {
 }
 
 TEST_F(OutputFolder, MissingParentsAreCreated) {
-  write_plan(root_ / "a" / "b" / "plan", "x.txt");
-  EXPECT_TRUE(fs::exists(root_ / "a" / "b" / "plan" / "x.txt"));
+  write_plan(root_ / "a" / "b" / "plan", "knots.csv");
+  EXPECT_TRUE(fs::exists(root_ / "a" / "b" / "plan" / "knots.csv"));
 }
 
 TEST_F(OutputFolder, BelowARegularFileIsRefusedWithTheReason) {
@@ -229,8 +299,33 @@ TEST_F(OutputFolder, InAFolderWithoutWritePermissionIsRefused) {
 
 TEST_F(OutputFolder, WriteTextReportsNoSpaceWithThePathAndReason) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
-  EXPECT_EQ(input_error_message([] { io::write_text("/dev/full", "x"); }),
-            "cannot write '/dev/full': No space left on device");
+  try {
+    io::write_text("/dev/full", "x");
+    ADD_FAILURE() << "no error";
+  } catch (const io::OutputError& e) {
+    EXPECT_STREQ(e.what(), "cannot write '/dev/full': No space left on device");
+  }
+}
+
+// `ulimit -f` killed twolink by SIGXFSZ without a word; ignored, the write fails
+// with EFBIG and says so.
+TEST_F(OutputFolder, FileSizeLimitIsAnOutputErrorNamingTheFile) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit{1024, 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    try {
+      io::write_text(root_ / "big.csv", std::string(4096, 'x'));
+    } catch (const io::OutputError& e) {
+      ::_exit(std::string(e.what()).find("big.csv': File too large") != std::string::npos ? 0 : 3);
+    }
+    ::_exit(4);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 // --- Bounded reads ------------------------------------------------------------------

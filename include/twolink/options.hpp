@@ -5,6 +5,7 @@
 #include <twolink/scaling.hpp>
 #include <twolink/speed_fit.hpp>
 
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <string_view>
@@ -69,6 +70,13 @@ struct MethodOptions {
   Method method = Method::paper;
   PaperOptions paper;
   OptimalOptions optimal;
+  /// Cancellation: asked on the planning thread between refinement rounds of a
+  /// geometric path, speed-fit iterations, optimal refinements and jerk-limited
+  /// solver iterations. Once it returns true it is not asked again and the plan
+  /// ends with StatusCode::cancelled and no motion (plan() returns that result,
+  /// it does not throw). Unset: never asked. Python's plan and plan_many check for
+  /// Ctrl-C through it.
+  std::function<bool()> stop_requested;
 };
 
 }  // namespace twolink

@@ -80,8 +80,10 @@ class Result {
   /// The state at time t [s]: the motion on [0, duration] (at a break, the piece
   /// that starts there; at duration, the last piece's end). Before 0 and after
   /// duration it is the end position held at rest (zero velocity, acceleration
-  /// and jerk). Allocates nothing, so a control loop may call it every cycle.
+  /// and jerk). Allocates nothing and never throws, so a control loop may call it
+  /// every cycle; a NaN t gives the start state held at rest (check t upstream).
   void at_time(double t, State& out) const;
+  /// As at_time; throws InputError for a NaN t (so do torque, tip and tip_speed).
   State state(double t) const;
   Vec2 torque(double t) const;       // [N m] tau = M(phi) phi'' + Q(phi, phi')
   Vec2 tip(double t) const;          // (y, z) [m]

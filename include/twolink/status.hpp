@@ -16,9 +16,10 @@ enum class StatusCode : int {
   infeasible = 3,       // valid input, but the limits admit no motion (nothing planned)
   not_converged = 4,    // the numerical solve stopped short of its tolerance (the message says
                         // why); the plan is its last iterate, checked like any other
+  cancelled = 5,        // MethodOptions::stop_requested returned true: nothing planned
 };
 
-/// "ok", "invalid_input", "limits_exceeded", "infeasible", "not_converged".
+/// "ok", "invalid_input", "limits_exceeded", "infeasible", "not_converged", "cancelled".
 std::string_view to_string(StatusCode code);
 
 struct Status {

@@ -80,16 +80,21 @@ def load_config(path_or_text):
     """The configuration as `twolink plan` reads it.
 
     `path_or_text` is a path (str or os.PathLike) to a YAML file, or YAML text:
-    a string naming an existing file is read (relative ``path.knots_file``
+    a one-line string naming an existing file is read (relative ``path.knots_file``
     entries resolved against the file's folder, as the CLI does); a one-line
     string ending in .yaml/.yml is taken as a path too (so a missing file is
     reported as such); anything else is parsed as text (relative knot files
-    against the current folder). Raises InputError with the CLI's message.
+    against the current folder). A path that is not a regular file (a folder,
+    a device such as /dev/zero, a FIFO) and text above the CLI's 16 MiB bound
+    are refused. Raises InputError with the CLI's message.
     """
     if isinstance(path_or_text, _os.PathLike):
         return _load_config_file(_os.fspath(path_or_text))
     if not isinstance(path_or_text, str):
         raise TypeError("load_config takes a path or YAML text, got %s" % type(path_or_text).__name__)
-    if _os.path.isfile(path_or_text) or _looks_like_path(path_or_text):
+    # A one-line string naming anything that exists (a folder, /dev/zero, a FIFO) is
+    # a path: the reader refuses what is not a regular file, never parsing the name.
+    one_line = "\n" not in path_or_text
+    if one_line and (_os.path.lexists(path_or_text) or _looks_like_path(path_or_text)):
         return _load_config_file(path_or_text)
     return parse_config(path_or_text, "<text>", ".")

@@ -31,6 +31,8 @@ class StatusCode(enum.Enum):
     invalid_input = 1
     limits_exceeded = 2
     infeasible = 3
+    not_converged = 4
+    cancelled = 5
 
 class ArmParams:
     l1: float

@@ -13,6 +13,7 @@
 // (the caller then runs Ipopt), never returned as a solution.
 #include "jerk/detail.hpp"
 #include "jerk/ipm_blocks.hpp"
+#include "stop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -106,6 +107,7 @@ NlpOutcome Ipm::solve(const Iterate& start, const JerkLimitedOptions& options, c
   int iter = 0;
   bool converged = false;
   for (;; ++iter) {
+    twolink::detail::check_stop("between the jerk-limited interior point's iterations");
     constraints(x, ce, ci);
     gradient(x, lam, y, gx);
     // Optimality error (Ipopt's scaled KKT error) for a given mu.

@@ -8,6 +8,7 @@
 // joint accelerations and torques. Velocity limits and the profile bound sdot
 // directly. Objective: sum h_k.
 #include "jerk/detail.hpp"
+#include "stop.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -269,6 +270,14 @@ class Transcription : public Ipopt::TNLP {
     return true;
   }
 
+  // Ipopt cannot be unwound by an exception: it is asked to stop, and the
+  // caller's check_stop after the solve ends the plan.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
+                             Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !twolink::detail::stop_requested();
+  }
+
   void finalize_solution(Ipopt::SolverReturn s, Index n, const Number* x, const Number* z_l,
                          const Number* z_u, Index m, const Number*, const Number* lambda, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -355,6 +364,7 @@ NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening&
     app->Options()->SetNumericValue("mu_init", kWarmMu);
   }
   app->OptimizeTNLP(nlp);
+  twolink::detail::check_stop("in the jerk-limited solve (Ipopt)");
   out.x = nlp->solution;
   out.multipliers = std::move(nlp->multipliers);
   out.iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;

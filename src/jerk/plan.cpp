@@ -4,6 +4,7 @@
 
 #include "check.hpp"
 #include "optimal/workspace.hpp"
+#include "stop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -159,6 +160,7 @@ JerkLimitedResult plan_jerk_limited(const ArmParams& arm, const std::array<Cubic
   double worst = 0.0;
   std::string stalled;
   for (r.refinements = 0;; ++r.refinements) {
+    twolink::detail::check_stop("between the tightening rounds of the jerk-limited solve");
     checks = check_law(problem, grid, law);
     worst = 0.0;
     bool over = false;

@@ -17,6 +17,7 @@
 #include "optimal/reachability.hpp"
 #include "optimal/time_law.hpp"
 #include "optimal/workspace.hpp"
+#include "stop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -51,22 +52,27 @@ namespace {
 
 // Holding still at an end knot needs the gravity torque alone.
 void check_rest(const Problem& input, const Vec2& phi, std::size_t knot) {
-  if (!input.limits.torque) return;
-  const auto a = dynamics_coefficients(input.arm, phi);
-  const Vec2 g(a.a14 * input.arm.g, a.a24 * input.arm.g);
-  for (int j = 0; j < 2; ++j) {
-    if (std::abs(g[j]) > (*input.limits.torque)[j])
-      throw Infeasible{"limits.torque of joint " + std::to_string(j + 1) + " (" +
-                       num((*input.limits.torque)[j]) +
-                       " N m) cannot hold the arm at rest at knot " + std::to_string(knot + 1) +
-                       " " + tip_at(input.arm, phi) + ": gravity needs " + num(std::abs(g[j])) +
-                       " N m"};
-  }
+  if (auto why = gravity_at_rest_excess(input, phi, knot)) throw Infeasible{std::move(*why)};
+}
+
+// A profile at rest between two breakpoints holds the tip still there: no motion
+// reaches the end (the reachability would blame the limits).
+void check_profile_moves(const Problem& input) {
+  if (!input.profile) return;
+  const auto& bp = input.profile->breakpoints;
+  for (std::size_t i = 0; i + 1 < bp.size(); ++i)
+    if (bp[i].speed == 0.0 && bp[i + 1].speed == 0.0)
+      throw Infeasible{"speed_profile is 0 m/s from knot " + std::to_string(bp[i].knot) +
+                       " to knot " + std::to_string(bp[i + 1].knot) + " (speed_profile[" +
+                       std::to_string(i) + "] and [" + std::to_string(i + 1) +
+                       "]): the tip may not move there; give the profile a positive speed "
+                       "between them"};
 }
 
 void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalWorkspace& ws,
                    Result& result, OptimalDetails& plan) {
   const auto& arm = input.arm;
+  check_profile_moves(input);
   const std::size_t n_knots = input.knots.size();
   plan.options = options;
   result.knot_angles = inverse_kinematics(arm, input.knots, input.elbow);
@@ -100,6 +106,7 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
   }
   double worst = 0.0;
   for (plan.refinements = 0;; ++plan.refinements) {
+    check_stop("between the refinements of the time-optimal grid");
     worst = check(*stages, ws);
     if (plan.refinements == options.max_refinements || !tighten(stages->stages(), ws)) break;
     // A tightened problem that admits no motion keeps the last result (and its

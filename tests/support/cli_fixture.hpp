@@ -224,7 +224,7 @@ class Cli : public ::testing::Test {
       if (existing) {  // an earlier plan folder, which a failed run must leave as it was
         fs::create_directories(out());
         write_text(out() / ".twolink-plan", "twolink\n");
-        write_text(out() / "keep.txt", "written before the run\n");
+        write_text(out() / "knots.csv", "written before the run\n");
       }
       const auto before = snapshot(work_);
       const Result r = run(args);

@@ -7,10 +7,21 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace twolink::io {
+
+/// An output that cannot be written once writing began: a full disk (ENOSPC,
+/// EDQUOT), a file larger than `ulimit -f` allows (EFBIG), an I/O error, a
+/// permission lost on the way. The message names the file and the reason. The CLI
+/// exits with code 1 for it; a folder refused before any work is InputError (2).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Written into every folder twolink writes: such a folder may be replaced.
 inline constexpr const char* kPlanMarker = ".twolink-plan";
@@ -22,14 +33,24 @@ inline constexpr const char* kTempMarker = ".twolink-tmp";
 /// folder: its name is a folder of its own (not empty, ".", ".." or the root), it
 /// is not a symbolic link, and it is missing, empty or a twolink folder (it holds
 /// kPlanMarker, or a summary.json with a "twolink_version" key, or it is the
-/// figures/ folder of one); its nearest existing ancestor must be a writable
-/// folder. Call it before planning, so a refused folder costs no work.
-void check_output_folder(const std::filesystem::path& target);
+/// figures/ folder of one) holding nothing but twolink's own files
+/// (foreign_entries is empty; the message names what is not); its nearest
+/// existing ancestor must be a writable folder. `overwrite` replaces a non-empty
+/// folder whatever it holds (a symbolic link, ".", ".." and the root stay
+/// refused). Call it before planning, so a refused folder costs no work.
+void check_output_folder(const std::filesystem::path& target, bool overwrite = false);
+
+/// The entries of `dir` (relative paths, a folder with a trailing '/', sorted)
+/// that no twolink command writes there (own_files.cpp): for a plan folder or the
+/// paper example's, anything but the files of plan_folder.hpp, report.md, the
+/// paper's plan folders, simulation/ and figures/ (whose entries must be the
+/// figures' own files). Throws InputError when a folder cannot be read.
+std::vector<std::string> foreign_entries(const std::filesystem::path& dir);
 
 /// True if `dir` is a folder twolink wrote (see check_output_folder).
 bool is_twolink_folder(const std::filesystem::path& dir);
 
-/// check_output_folder, then creates the missing parents and calls `write` on a
+/// check_output_folder(target, overwrite), then creates the missing parents and calls `write` on a
 /// fresh temporary folder `TARGET.tmp-PID` beside `target`, adds kPlanMarker, and
 /// swaps it into place: one renameat2(RENAME_EXCHANGE) when `target` exists (then
 /// the old content, now at the temporary name, is removed), one rename when it
@@ -41,16 +62,16 @@ bool is_twolink_folder(const std::filesystem::path& dir);
 /// untouched. Stale temporaries of earlier twolink runs beside `target` (see
 /// remove_stale_temporaries) are removed first.
 void write_directory_atomically(const std::filesystem::path& target,
-                                const std::function<void(const std::filesystem::path&)>& write);
+                                const std::function<void(const std::filesystem::path&)>& write,
+                                bool overwrite = false);
 
 /// Removes `TARGET.tmp-PID` and `TARGET.old-PID` folders beside `target` whose PID
 /// is no longer alive (kill(PID, 0) fails with ESRCH) and that hold a twolink
 /// marker or are twolink folders; anything else is left alone. Returns how many.
 int remove_stale_temporaries(const std::filesystem::path& target);
 
-/// Writes `text` to `file`, replacing it. Throws InputError naming the file and the
-/// reason for failures of the user's environment (no space, no permission, a
-/// read-only file system), std::runtime_error for any other failure.
+/// Writes `text` to `file`, replacing it. Throws OutputError naming the file and the
+/// reason (no space, a file-size limit, no permission, a read-only file system).
 void write_text(const std::filesystem::path& file, const std::string& text);
 
 /// The whole of `file`, at most `max_bytes` of it. Throws InputError naming the

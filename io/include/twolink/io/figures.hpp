@@ -48,6 +48,14 @@ struct PlotResult {
 /// Draws DIR/figures/. Throws InputError (nothing written) when DIR is not a
 /// complete plan folder or gnuplot is not on PATH ("install gnuplot-nox");
 /// std::runtime_error when gnuplot fails or leaves a figure missing or empty.
-PlotResult plot_plan_folder(const std::filesystem::path& dir);
+/// An existing DIR/figures/style.gp (edited by the user) is kept and used by every
+/// figure; a DIR/figures holding other files than the figures' own is refused
+/// (atomic_dir.hpp) unless `overwrite`.
+PlotResult plot_plan_folder(const std::filesystem::path& dir, bool overwrite = false);
+
+/// Copies `from`/figures/style.gp into `to`/figures/ when it differs from the
+/// built-in style: a re-plan into a fresh folder keeps the user's figure style
+/// (and plot_plan_folder then draws with it).
+void keep_figure_style(const std::filesystem::path& from, const std::filesystem::path& to);
 
 }  // namespace twolink::io

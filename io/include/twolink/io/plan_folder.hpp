@@ -37,6 +37,20 @@ inline constexpr File kJointTrajectory{"joint_trajectory.yaml", ""};
 /// Marks a folder as twolink's own, so that a later run may replace it.
 inline constexpr std::string_view kMarker = ".twolink-plan";
 
+/// Everything else twolink's commands write into a plan folder, beside files_of()
+/// and the marker: a folder holding any other entry is twolink's only in part, and
+/// is not replaced without --overwrite (atomic_dir.hpp, own_files.cpp). A command
+/// that writes a new file into a plan folder adds its name here.
+inline constexpr std::array<std::string_view, 4> kOtherOwnFiles = {
+    "joint_trajectory.yaml",  // plan --ros
+    "viewer.html",            // the viewer page
+    "simulation.csv",         // the simulation's results
+    "simulation.json"};
+/// Folders a command writes into a plan folder: figures/ (plot, plan --plot;
+/// checked file by file) and simulation/ (the simulation's own, taken whole).
+inline constexpr std::string_view kFiguresFolder = "figures";
+inline constexpr std::string_view kSimulationFolder = "simulation";
+
 /// Version of plan.json's layout ("figure_data_version").
 inline constexpr int kFigureDataVersion = 2;
 
