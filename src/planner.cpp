@@ -153,7 +153,25 @@ void plan_branch(const Problem& problem, const MethodOptions& options, detail::P
     rewritten = capped(detail::with_knot_profile(problem));
   const Problem& p = rewritten ? *rewritten : problem;
   if (p.geometry) {
-    detail::plan_on_geometry(p, method, detail::check_position_limits, result);
+    // The optimal method's tip path is phi(s), which no time law changes: the
+    // refinement needs the time-optimal law alone, and the jerk-limited solve (up
+    // to seconds a plan) runs once, on the refined knots, not in every round.
+    const bool jerk_once = options.method == Method::optimal && p.limits.jerk;
+    const detail::PlanMethod jerk_free = [&](const Problem& q, Result& r) {
+      Problem free = q;
+      free.limits.jerk.reset();
+      method(free, r);
+    };
+    detail::plan_on_geometry(p, jerk_once ? jerk_free : method, detail::check_position_limits,
+                             result);
+    if (!jerk_once || result.status.code == StatusCode::infeasible) return;
+    Problem refined = result.problem;
+    refined.limits.jerk = p.limits.jerk;
+    const auto deviation = result.max_path_deviation;
+    const int rounds = result.path_refinements;
+    method(refined, result);
+    result.max_path_deviation = deviation;
+    result.path_refinements = rounds;
     return;
   }
   method(p, result);

@@ -240,7 +240,7 @@ struct Tally {
 using CaseMaker = Case (*)(std::mt19937_64&);
 
 void run_campaign(Method method, const char* name, CaseMaker make = random_case,
-                  std::uint64_t default_cases = 0) {
+                  std::uint64_t default_cases = 0, double min_planned = 0.75) {
   const std::uint64_t seed = env_or("TWOLINK_SEED", 20240811);
   const std::uint64_t cases = env_or(
       "TWOLINK_CASES", default_cases > 0 ? default_cases : (method == Method::paper ? 1000 : 100));
@@ -304,7 +304,7 @@ void run_campaign(Method method, const char* name, CaseMaker make = random_case,
       static_cast<unsigned long long>(tally.infeasible), total,
       static_cast<double>(tally.plans) / total, static_cast<double>(tally.plans) / planning);
   // Most random problems plan: a campaign that only ever fails proves nothing.
-  EXPECT_GE(tally.planned, tally.plans * 3 / 4);
+  EXPECT_GE(static_cast<double>(tally.planned), min_planned * static_cast<double>(tally.plans));
 }
 
 TEST(Campaign, PaperMethod) { run_campaign(Method::paper, "paper"); }
@@ -313,8 +313,11 @@ TEST(Campaign, OptimalMethod) { run_campaign(Method::optimal, "optimal"); }
 
 TEST(Campaign, JerkLimited) { run_campaign(Method::optimal, "jerk-limited", jerk_case, 20); }
 
+// The paper's evenly spaced knot times do not suit the unevenly spaced knots the
+// refinement inserts: about 40 % of these paths end in a clear "cannot be met in
+// 16 rounds" (the optimal method, timed by arc length, plans them all).
 TEST(Campaign, GeometricPaper) {
-  run_campaign(Method::paper, "geometric paper", geometric_case, 100);
+  run_campaign(Method::paper, "geometric paper", geometric_case, 100, 0.5);
 }
 
 TEST(Campaign, GeometricOptimal) {

@@ -108,9 +108,11 @@ TEST_F(Cli, InfeasibleLimitsExitWith4AndWriteNothing) {
 
 // The paper method reports torque limits it does not impose: a plan above them
 // is still written, with exit code 3 and one `warning:` line naming the limit.
+// (Above the gravity torques at rest at both ends, 118 and 22.7 N m: below them
+// no method has a motion, exit 4.)
 TEST_F(Cli, LimitsExceededExitsWith3AndWritesThePlan) {
   const Result r = plan(config(kPath + "limits: {velocity: [0.35, 0.5], acceleration: [0.4, 0.8], "
-                                       "torque: [1, 1]}\n"));
+                                       "torque: [120, 25]}\n"));
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_TRUE(r.err.rfind("warning: limits_exceeded: ", 0) == 0) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

@@ -86,6 +86,33 @@ TEST_F(Cli, StraySummaryBesideTheUsersFilesDoesNotMakeTheFolderTwolinks) {
   EXPECT_EQ(read_text(out() / "thesis.tex"), "precious\n");
 }
 
+// A reader opening summary.json and then trajectory.csv during a re-plan saw
+// two plans' files; plan.json alone holds the whole plan.
+TEST_F(Cli, PlanJsonHoldsTheWholePlan) {
+  for (const std::string& yaml : {kValid + kProfile, kValid}) {  // profile_speed empty: null
+    SCOPED_TRACE(yaml);
+    ASSERT_EQ(plan(config(yaml), {"-q"}).code, 0);
+    const json whole = read_json(out() / "plan.json");
+    EXPECT_EQ(whole["summary"], read_json(out() / "summary.json"));
+    const Csv trajectory = read_csv(out() / "trajectory.csv");
+    const auto& columns = whole["trajectory"]["columns"];
+    const auto& rows = whole["trajectory"]["rows"];
+    std::string header;
+    for (const auto& c : columns) header += (header.empty() ? "" : ",") + c.get<std::string>();
+    EXPECT_EQ(header, trajectory.header);
+    ASSERT_EQ(rows.size(), trajectory.rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      for (std::size_t j = 0; j < columns.size(); ++j) {
+        const std::string& field = trajectory.rows[i][j];
+        if (field.empty())
+          EXPECT_TRUE(rows[i][j].is_null()) << i << " " << j;
+        else
+          EXPECT_EQ(rows[i][j].get<double>(), to_double(field)) << i << " " << j;
+      }
+    ASSERT_EQ(run({"plot", "out"}).code, 0);  // `plot` reads it as before
+  }
+}
+
 // ---- output that cannot be written: exit code 1, one line naming the file ------
 
 // A full disk exited 2, as for invalid input; `ulimit -f` killed twolink by

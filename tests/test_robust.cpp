@@ -59,6 +59,23 @@ TEST(Budget, ToleranceFarBelowRoundOffIsRefusedStatingTheFloor) {
   EXPECT_THAT(at_floor, HasSubstr("at the corner at arc length 0.6 m"));
 }
 
+// A jerk-limited task on a geometric path solved the jerk-limited NLP in every
+// refinement round (16 rounds at the tolerance floor: minutes). The tip path phi(s)
+// does not depend on the time law, so the rounds plan jerk-free and the jerk-limited
+// solve runs once: the same knots, refinements and deviation as without jerk limits.
+TEST(Budget, JerkLimitedGeometricPlanRefinesWithTheJerkFreeLaw) {
+  io::Config c = parse("method: optimal\n" + kCorner + "  tolerance: 1.0e-3\n" + kLimits);
+  const Result free = plan(c.problem, c.method);
+  c.problem.limits.jerk = Vec2(2.0, 4.0);
+  const Result jerk = plan(c.problem, c.method);
+  ASSERT_TRUE(jerk.optimal() && jerk.optimal()->jerk);
+  EXPECT_GT(jerk.path_refinements, 0);
+  EXPECT_EQ(jerk.path_refinements, free.path_refinements);
+  EXPECT_EQ(jerk.problem.knots, free.problem.knots);
+  EXPECT_EQ(jerk.max_path_deviation, free.max_path_deviation);
+  EXPECT_GT(jerk.duration, free.duration);
+}
+
 // ---- cancellation ------------------------------------------------------------------
 
 // The hook is asked at the loops' check points and ends the plan with its own status.

@@ -10,21 +10,23 @@ import pytest
 
 import twolink
 
-# How long a child may take to answer SIGINT before the test fails: generous for
-# a loaded machine, far below the uninterrupted call (tens of seconds).
-ANSWER_TIMEOUT = 20.0
+# How long a child may take to answer SIGINT before the test fails: generous for a
+# loaded machine, and far below the uninterrupted calls (minutes), so that a call
+# that finishes first and raises only afterwards fails the test.
+ANSWER_TIMEOUT = 10.0
 
-# A paper plan of about a minute: 1000 knots, a profile, 10000 speed-fit iterations
-# (checked between iterations).
-LONG_PLAN = textwrap.dedent("""
-    import numpy as np, twolink
-    config = twolink.paper_example(61)
-    theta = np.linspace(0.2, 1.4, 1000)
-    config.problem.knots = np.column_stack([2.0 * np.cos(theta), 2.0 * np.sin(theta)])
-    profile = twolink.SpeedProfile()
-    profile.breakpoints = [(1, 0.0), (500, 0.2), (1000, 0.0)]
-    config.problem.profile = profile
-    config.method.paper.speed_fit.iterations = 10000
+# The paper example, jerk-limited: about 0.3-5 s a plan with the default grid.
+JERK = """
+import twolink
+text = twolink.paper_example_yaml(61).replace("limits:", "limits:\\n  jerk: [2.0, 4.0]", 1)
+config = twolink.parse_config(text)
+config.method.method = twolink.Method.optimal
+"""
+
+# One plan of minutes: a jerk-limited grid of 4000 stages (checked between the
+# interior point's iterations).
+LONG_PLAN = JERK + textwrap.dedent("""
+    config.method.optimal.min_stages = 4000
     print("started", flush=True)
     try:
         twolink.plan(config)
@@ -33,15 +35,11 @@ LONG_PLAN = textwrap.dedent("""
         print("interrupted")
 """)
 
-# 20000 torque-limited optimal plans of about 1 ms each: tens of seconds.
-LONG_PLAN_MANY = textwrap.dedent("""
-    import twolink
-    config = twolink.paper_example(61)
-    config.method.method = twolink.Method.optimal
-    config.problem.limits.torque = [200.0, 100.0]
+# Thousands of configurations: 4000 jerk-limited plans, an hour or more on 2 threads.
+LONG_PLAN_MANY = JERK + textwrap.dedent("""
     print("started", flush=True)
     try:
-        twolink.plan_many([config] * 20000, threads=2)
+        twolink.plan_many([config] * 4000, threads=2)
         print("finished")
     except KeyboardInterrupt:
         print("interrupted")

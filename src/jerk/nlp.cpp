@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 namespace twolink::jerk {
@@ -336,6 +337,11 @@ std::string describe(Ipopt::SolverReturn s) {
 NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
                      const Iterate& start, double time_scale, const JerkLimitedOptions& options,
                      const Multipliers* warm) {
+  // Debian's Ipopt solves with sequential MUMPS, whose state is global: two solves
+  // on two threads (plan_many) aborted the process ("MPI_ABORT called"). One at a
+  // time; the interior point of ipm.cpp, the usual solver, runs in parallel.
+  static std::mutex ipopt_mutex;
+  const std::lock_guard lock(ipopt_mutex);
   Ipopt::SmartPtr<Transcription> nlp =
       new Transcription(problem, grid, tightening, start, time_scale, warm);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
