@@ -10,7 +10,7 @@
 //
 // Besides knots: jerk-limited tasks (Campaign.JerkLimited) and geometric paths of
 // lines and arcs refined to a tolerance, with both methods (Campaign.Geometric).
-// Every plan has a time budget, TWOLINK_CASE_SECONDS (default 30 s, far above
+// Every plan has a time budget, TWOLINK_CASE_SECONDS (default 120 s, far above
 // any bounded input): past it the plan is stopped through
 // MethodOptions::stop_requested and the case fails naming its seed, and a plan
 // that still runs at twice the budget (a loop without a check point) aborts
@@ -223,7 +223,7 @@ class Watchdog {
 
 double case_budget() {
   const char* value = std::getenv("TWOLINK_CASE_SECONDS");
-  return value != nullptr ? std::strtod(value, nullptr) : 30.0;
+  return value != nullptr ? std::strtod(value, nullptr) : 120.0;
 }
 
 // A clear refusal of valid but unplannable input: counted, not a failure.

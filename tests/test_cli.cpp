@@ -289,15 +289,18 @@ TEST_F(Cli, ZeroIterationsKeepsTheLinearScaling) {
   EXPECT_EQ(s["final"]["tf"].get<double>(), s["linear_scaling"]["tf"].get<double>());
 }
 
+// An earlier plan's files that this plan does not write (its figures, its ROS
+// message) go; files twolink did not write are never replaced (test_cli_robust.cpp).
 TEST_F(Cli, PlanReplacesAnExistingFolder) {
-  fs::create_directories(out() / "nested");
-  write_text(out() / "stale.txt", "from an earlier run\n");
+  fs::create_directories(out() / "figures");
+  write_text(out() / "figures" / "path.png", "from an earlier run\n");
+  write_text(out() / "joint_trajectory.yaml", "from an earlier run\n");
   write_text(out() / "summary.json", "{\"twolink_version\": \"0.1.0\"}\n");  // a plan folder
   const Result r = plan(config(kValid), {"--quiet"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "");
-  EXPECT_FALSE(fs::exists(out() / "stale.txt"));
-  EXPECT_FALSE(fs::exists(out() / "nested"));
+  EXPECT_FALSE(fs::exists(out() / "joint_trajectory.yaml"));
+  EXPECT_FALSE(fs::exists(out() / "figures"));
   EXPECT_TRUE(read_json(out() / "summary.json").contains("final"));
   for (const char* name : {"trajectory.csv", "knots.csv", "iterations.csv"})
     EXPECT_TRUE(fs::exists(out() / name)) << name;

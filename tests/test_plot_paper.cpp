@@ -257,10 +257,17 @@ PAPER_CHECK(AnimationRunsInRealTime) {
 PAPER_CHECK(ReplottingReplacesTheFiguresFolder) {
   const fs::path copy = *PaperPlot::root_ / "again";
   fs::copy(*PaperPlot::dir_, copy, fs::copy_options::recursive);
-  std::ofstream(copy / "figures" / "stale.txt") << "old";
+  // A figure twolink drew that this plot does not draw goes.
+  std::ofstream(copy / "figures" / "error_norm_61_121.dat") << "old";
   io::plot_plan_folder(copy);
-  EXPECT_FALSE(fs::exists(copy / "figures" / "stale.txt"));
+  EXPECT_FALSE(fs::exists(copy / "figures" / "error_norm_61_121.dat"));
   EXPECT_TRUE(fs::exists(copy / "figures" / "path.png"));
+  // A file of the user's is kept and named, unless overwrite.
+  std::ofstream(copy / "figures" / "stale.txt") << "mine";
+  EXPECT_THROW(io::plot_plan_folder(copy), InputError);
+  EXPECT_TRUE(fs::exists(copy / "figures" / "stale.txt"));
+  io::plot_plan_folder(copy, true);
+  EXPECT_FALSE(fs::exists(copy / "figures" / "stale.txt"));
 }
 
 TEST_F(PaperPlot, FiguresAndTheirData) {

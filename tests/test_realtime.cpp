@@ -187,8 +187,14 @@ TEST_P(Realtime, BeforeTheStartAndAfterTheEndTheArmRestsAtTheEnds) {
   EXPECT_LT((end.phi - r.knot_angles.back()).norm(), 1e-9);
   EXPECT_LT(start.dphi.norm(), 1e-12);
   EXPECT_LT(end.dphi.norm(), 1e-12);
-  for (double t : {-1e-9, -1.0, -1e300, -std::numeric_limits<double>::infinity(),
-                   std::numeric_limits<double>::quiet_NaN()}) {
+  // NaN: at_time (allocation-free, never throwing) holds the start at rest; state
+  // throws rather than return a quietly wrong state.
+  State held;
+  r.at_time(std::numeric_limits<double>::quiet_NaN(), held);
+  EXPECT_EQ(held.phi, start.phi);
+  EXPECT_EQ(held.dphi, Vec2::Zero());
+  EXPECT_THROW(r.state(std::numeric_limits<double>::quiet_NaN()), InputError);
+  for (double t : {-1e-9, -1.0, -1e300, -std::numeric_limits<double>::infinity()}) {
     SCOPED_TRACE(t);
     const State s = r.state(t);
     EXPECT_EQ(s.phi, start.phi);
