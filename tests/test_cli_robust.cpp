@@ -128,4 +128,30 @@ TEST_F(Cli, FileSizeLimitIsAnOutputErrorWithExitCode1) {
   EXPECT_FALSE(fs::exists(out()));
 }
 
+// Out of memory was `error: std::bad_alloc`.
+TEST_F(Cli, OutOfMemorySaysSo) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: ulimit -v stops it";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: ulimit -v stops it";
+#endif
+#endif
+  config(kValid);
+  // 300 MB of address space; 500 kHz over the plan's seconds needs gigabytes of samples.
+  const Result r =
+      run({"plan", "config.yaml", "-o", "out", "--rate", "500000"}, {}, "ulimit -v 300000 &&");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(r.err.rfind("error: out of memory: ", 0) == 0) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out()));
+}
+
+// A --set key with a newline printed a two-line error.
+TEST_F(Cli, SetKeyWithANewlineIsOneLine) {
+  config(kValid);
+  expect_invalid({"plan", "config.yaml", "-o", "out", "--set", "arm.l\n1=2"},
+                 {"--set 'arm.l\\n1=2': the key 'arm.l\\n1' holds a control character"});
+}
+
 }  // namespace
