@@ -154,8 +154,11 @@ double interval_deviation(const Result& result, const GeometricPath& geometry,
   // motion: an interval the speed fit stretched (4000 s against a few seconds
   // elsewhere) sweeps far, and its deviation peak hid between 33 samples (10 %).
   const double wanted = std::ceil(interval_turn(result, interval) / kDeviationSampleAngle);
-  const auto n = static_cast<std::size_t>(
-      std::clamp(wanted, double{kIntervalSamples}, double{kMaxIntervalSamples}));
+  // A NaN turn takes the most samples (casting NaN to an integer is undefined).
+  const auto n =
+      static_cast<std::size_t>(std::isnan(wanted) ? double{kMaxIntervalSamples}
+                                                  : std::clamp(wanted, double{kIntervalSamples},
+                                                               double{kMaxIntervalSamples}));
   std::vector<double> r(n + 1), value(n + 1);
   for (std::size_t k = 0; k <= n; ++k) {
     r[k] = static_cast<double>(k) / static_cast<double>(n);
