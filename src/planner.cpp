@@ -3,6 +3,7 @@
 #include "methods.hpp"
 #include "path_refinement.hpp"
 #include "position_limits.hpp"
+#include "stop.hpp"
 
 #include <algorithm>
 #include <map>
@@ -60,6 +61,7 @@ Problem capped(Problem p) {
 void plan_branch(const Problem& problem, const MethodOptions& options, const MethodEntry& entry,
                  MethodWorkspace* ws, Result& result) {
   const detail::PlanMethod method = [&](const Problem& p, Result& r) {
+    detail::check_stop("between the refinement rounds of the geometric path");
     entry.plan(p, options, ws, r);
   };
   // Most problems need neither rewrite: those are planned as given, not copied.
@@ -68,7 +70,25 @@ void plan_branch(const Problem& problem, const MethodOptions& options, const Met
     rewritten = capped(detail::with_knot_profile(problem));
   const Problem& p = rewritten ? *rewritten : problem;
   if (p.geometry) {
-    detail::plan_on_geometry(p, method, detail::check_position_limits, result);
+    // The optimal method's tip path is phi(s), which no time law changes: the
+    // refinement needs the time-optimal law alone, and the jerk-limited solve (up
+    // to seconds a plan) runs once, on the refined knots, not in every round.
+    const bool jerk_once = options.method == Method::optimal && p.limits.jerk;
+    const detail::PlanMethod jerk_free = [&](const Problem& q, Result& r) {
+      Problem free = q;
+      free.limits.jerk.reset();
+      method(free, r);
+    };
+    detail::plan_on_geometry(p, jerk_once ? jerk_free : method, detail::check_position_limits,
+                             result);
+    if (!jerk_once || result.status.code == StatusCode::infeasible) return;
+    Problem refined = result.problem;
+    refined.limits.jerk = p.limits.jerk;
+    const auto deviation = result.max_path_deviation;
+    const int rounds = result.path_refinements;
+    method(refined, result);
+    result.max_path_deviation = deviation;
+    result.path_refinements = rounds;
     return;
   }
   method(p, result);
@@ -110,11 +130,24 @@ void run(const Problem& problem, const MethodOptions& options, detail::PlannerWo
   result.options = options;
 }
 
+// The result of a plan whose stop_requested hook ended it.
+void cancelled(const Problem& problem, const MethodOptions& options, const detail::Cancelled& c,
+               Result& result) {
+  result = Result{};
+  result.method = options.method;
+  result.problem = problem;
+  result.status = {StatusCode::cancelled,
+                   "stopped: stop_requested returned true " + c.where + "; nothing planned"};
+}
+
 }  // namespace
 
 Status Planner::plan(const Problem& problem, const MethodOptions& options, Result& result) {
+  const detail::StopScope scope(options.stop_requested);
   try {
     run(problem, options, *workspace_, result);
+  } catch (const detail::Cancelled& c) {
+    cancelled(problem, options, c, result);
   } catch (const InputError& e) {
     result = Result{};
     result.method = options.method;
@@ -126,9 +159,14 @@ Status Planner::plan(const Problem& problem, const MethodOptions& options, Resul
 }
 
 Result plan(const Problem& problem, const MethodOptions& options) {
+  const detail::StopScope scope(options.stop_requested);
   detail::PlannerWorkspace ws;
   Result result;
-  run(problem, options, ws, result);
+  try {
+    run(problem, options, ws, result);
+  } catch (const detail::Cancelled& c) {
+    cancelled(problem, options, c, result);
+  }
   return result;
 }
 

@@ -2,6 +2,7 @@
 #include <twolink/problem.hpp>
 
 #include "check.hpp"
+#include "path_refinement.hpp"
 
 #include <cmath>
 #include <string>
@@ -42,6 +43,7 @@ void validate(const Problem& problem) {
   if (problem.profile && problem.arc_length_profile)
     throw InputError("speed_profile: give it by knot or by arc_length, not both");
   if (problem.tolerance) detail::require_positive("path.tolerance", *problem.tolerance);
+  detail::validate_tolerance(problem);
   if (problem.speed_limit) detail::require_positive("speed_limit", *problem.speed_limit);
   if (problem.geometry) {
     // The knots must be the geometry's own (the planner refines them together).

@@ -9,6 +9,7 @@ std::string_view to_string(StatusCode code) {
     case StatusCode::limits_exceeded: return "limits_exceeded";
     case StatusCode::infeasible: return "infeasible";
     case StatusCode::not_converged: return "not_converged";
+    case StatusCode::cancelled: return "cancelled";
   }
   return "unknown";
 }

@@ -8,6 +8,8 @@
 
 #include <any>
 #include <map>
+#include <functional>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -63,6 +65,13 @@ struct MethodOptions {
   /// The options of methods registered beyond the built-in ones, by method name
   /// (each method reads its own type back with std::any_cast).
   std::map<std::string, std::any, std::less<>> more;
+  /// Cancellation: asked on the planning thread between refinement rounds of a
+  /// geometric path, speed-fit iterations, optimal refinements and jerk-limited
+  /// solver iterations. Once it returns true it is not asked again and the plan
+  /// ends with StatusCode::cancelled and no motion (plan() returns that result,
+  /// it does not throw). Unset: never asked. Python's plan and plan_many check for
+  /// Ctrl-C through it.
+  std::function<bool()> stop_requested;
 };
 
 }  // namespace twolink

@@ -8,6 +8,7 @@
 // joint accelerations and torques. Velocity limits and the profile bound sdot
 // directly. Objective: sum h_k.
 #include "jerk/detail.hpp"
+#include "stop.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 namespace twolink::jerk {
@@ -269,6 +271,14 @@ class Transcription : public Ipopt::TNLP {
     return true;
   }
 
+  // Ipopt cannot be unwound by an exception: it is asked to stop, and the
+  // caller's check_stop after the solve ends the plan.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
+                             Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !twolink::detail::stop_requested();
+  }
+
   void finalize_solution(Ipopt::SolverReturn s, Index n, const Number* x, const Number* z_l,
                          const Number* z_u, Index m, const Number*, const Number* lambda, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -327,6 +337,11 @@ std::string describe(Ipopt::SolverReturn s) {
 NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
                      const Iterate& start, double time_scale, const JerkLimitedOptions& options,
                      const Multipliers* warm) {
+  // Debian's Ipopt solves with sequential MUMPS, whose state is global: two solves
+  // on two threads (plan_many) aborted the process ("MPI_ABORT called"). One at a
+  // time; the interior point of ipm.cpp, the usual solver, runs in parallel.
+  static std::mutex ipopt_mutex;
+  const std::lock_guard lock(ipopt_mutex);
   Ipopt::SmartPtr<Transcription> nlp =
       new Transcription(problem, grid, tightening, start, time_scale, warm);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -355,6 +370,7 @@ NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening&
     app->Options()->SetNumericValue("mu_init", kWarmMu);
   }
   app->OptimizeTNLP(nlp);
+  twolink::detail::check_stop("in the jerk-limited solve (Ipopt)");
   out.x = nlp->solution;
   out.multipliers = std::move(nlp->multipliers);
   out.iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
