@@ -80,7 +80,6 @@ endfunction()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # --- Core library: depends on Eigen alone -------------------------------------
-configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/twolink/version.hpp @ONLY)
 
 add_library(twolink
   src/arm.cpp
@@ -107,7 +106,7 @@ add_library(twolink
   src/optimal/plan_optimal.cpp
   src/result.cpp
   src/planner.cpp
-  src/jerk/grid.cpp src/jerk/ipm.cpp src/jerk/ipm_blocks.cpp src/jerk/ipm_kkt.cpp src/jerk/nlp.cpp src/jerk/check.cpp src/jerk/law.cpp src/jerk/plan.cpp
+  src/jerk/grid.cpp src/jerk/ipm.cpp src/jerk/ipm_blocks.cpp src/jerk/ipm_kkt.cpp src/jerk/check.cpp src/jerk/law.cpp src/jerk/plan.cpp
   src/jerk/seven_segment.cpp src/jerk/start.cpp src/jerk/plan_jerk.cpp)
 add_library(twolink::twolink ALIAS twolink)
 target_include_directories(twolink PUBLIC
@@ -124,15 +123,35 @@ twolink_warnings(twolink)
 # Included privately, not linked as a target: the installed package then needs no Boost.
 find_package(Boost 1.74 REQUIRED)
 target_include_directories(twolink SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
-# The jerk-limited method's NLP solver: Ipopt, pkg-config name `ipopt` (Debian coinor-libipopt-dev).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED ipopt)
-target_include_directories(twolink SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
-target_compile_options(twolink PRIVATE ${IPOPT_CFLAGS_OTHER})
-target_link_libraries(twolink PRIVATE ${IPOPT_LINK_LIBRARIES})
+# The fallback of the jerk-limited method's interior point: Ipopt, pkg-config name `ipopt`
+# (Debian coinor-libipopt-dev). Optional: without it the core library depends on Eigen
+# alone, and a jerk-limited solve the interior point cannot finish ends not_converged
+# saying the fallback is not built in. The imported target PkgConfig::TWOLINK_IPOPT is
+# re-created by the installed package config (cmake/twolinkConfig.cmake.in), which a
+# static twolink needs at the consumer's link.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(TWOLINK_IPOPT QUIET IMPORTED_TARGET ipopt)
+endif()
+option(TWOLINK_WITH_IPOPT "Build the Ipopt fallback of the jerk-limited solver (default: ON when Ipopt is found)"
+       ${TWOLINK_IPOPT_FOUND})
+if(TWOLINK_WITH_IPOPT)
+  if(NOT TWOLINK_IPOPT_FOUND)
+    message(FATAL_ERROR "TWOLINK_WITH_IPOPT=ON but pkg-config finds no `ipopt` (Debian: coinor-libipopt-dev); "
+                        "configure with -DTWOLINK_WITH_IPOPT=OFF to build without the fallback")
+  endif()
+  target_sources(twolink PRIVATE src/jerk/nlp.cpp)
+  target_compile_definitions(twolink PRIVATE TWOLINK_WITH_IPOPT)
+  target_link_libraries(twolink PRIVATE PkgConfig::TWOLINK_IPOPT)
+  set(TWOLINK_WITH_IPOPT_CXX true)
+else()
+  set(TWOLINK_WITH_IPOPT_CXX false)
+endif()
 if(TWOLINK_MULTIVERSION)
   target_compile_definitions(twolink PRIVATE TWOLINK_MULTIVERSION)
 endif()
+# After TWOLINK_WITH_IPOPT: version.hpp says whether the fallback is built in.
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/twolink/version.hpp @ONLY)
 
 # --- I/O layer and command-line tool ------------------------------------------
 # twolink_io: the CLI, the tests and the benchmarks all read the paper example through it.

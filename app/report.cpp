@@ -55,8 +55,9 @@ void optimal_lines(std::string& s, const Result& r, const OptimalDetails& d) {
   if (d.jerk)
     s += fmt::format(
         "  tf {:.4f} s (time-optimal jerk-limited; {:.4f} s without jerk limits; {} stages, "
-        "{} solver iterations)\n",
-        r.duration, d.jerk->jerk_free_duration, d.jerk->stages, d.jerk->iterations);
+        "{} solver iterations; {}, {:.3f} s)\n",
+        r.duration, d.jerk->jerk_free_duration, d.jerk->stages, d.jerk->iterations, d.jerk->solver,
+        d.jerk->solve_time_s);
   else
     s += fmt::format("  tf {:.4f} s (time-optimal along the fixed path)\n", r.duration);
 }

@@ -88,6 +88,10 @@ void add_optimal_stages(json& s, json& final_, const Result& r, const OptimalDet
   if (d.jerk)
     s["optimal"]["jerk"] = {{"jerk_free_tf", d.jerk->jerk_free_duration},
                             {"iterations", d.jerk->iterations},
+                            {"solver", d.jerk->solver},
+                            {"interior_point_iterations", d.jerk->interior_point_iterations},
+                            {"ipopt_iterations", d.jerk->ipopt_iterations},
+                            {"solve_time_s", d.jerk->solve_time_s},
                             {"converged", d.jerk->converged},
                             {"solver_message", d.jerk->solver_message}};
 }

@@ -65,11 +65,15 @@ struct Waypoint {
 /// How the jerk-limited solve went (limits.jerk given): the time law is then the
 /// solver's, with a constant jerk of s per stage and continuous sddot.
 struct JerkSolveReport {
-  double jerk_free_duration = 0.0;  // [s] the time-optimal duration without jerk limits
-  std::size_t stages = 0;           // stages of the jerk-limited grid
-  int iterations = 0;               // NLP iterations over every solve
-  bool converged = false;           // the last solve reached its tolerance
-  std::string solver_message;       // the last solve's outcome, in words
+  double jerk_free_duration = 0.0;    // [s] the time-optimal duration without jerk limits
+  std::size_t stages = 0;             // stages of the jerk-limited grid
+  std::string solver;                 // what produced the law: "interior_point" or "ipopt"
+  int iterations = 0;                 // iterations of that solver, over every solve of the plan
+  int interior_point_iterations = 0;  // of the dedicated interior point, every attempt
+  int ipopt_iterations = 0;           // of the Ipopt fallback (0 where it did not run)
+  double solve_time_s = 0.0;          // [s] wall time of the jerk-limited solves (steady clock)
+  bool converged = false;             // the last solve reached its tolerance
+  std::string solver_message;         // the last solve's outcome, in words
 };
 
 /// A stretch of the path where the limits keep the tip more than

@@ -103,6 +103,7 @@ struct IpmDuals {
 };
 
 struct NlpOutcome {
+  JerkSolver solver = JerkSolver::interior_point;
   Iterate x;
   Multipliers multipliers;  // Ipopt's
   IpmDuals duals;           // the interior point's
@@ -111,8 +112,16 @@ struct NlpOutcome {
   int iterations = 0;
 };
 
-/// Solves the transcription on `grid` from `start`; time_scale [s] sets the
-/// NLP's unit of time (about the duration).
+/// Whether the Ipopt fallback (solve_nlp) is built in (CMake TWOLINK_WITH_IPOPT).
+#ifdef TWOLINK_WITH_IPOPT
+inline constexpr bool kIpoptBuiltIn = true;
+#else
+inline constexpr bool kIpoptBuiltIn = false;
+#endif
+
+/// Solves the transcription on `grid` from `start` with Ipopt; time_scale [s] sets
+/// the NLP's unit of time (about the duration). Without the fallback built in:
+/// not_converged at once, saying so.
 NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
                      const Iterate& start, double time_scale, const JerkLimitedOptions& options,
                      const Multipliers* warm);

@@ -334,6 +334,7 @@ NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening&
   app->Options()->SetStringValue("sb", "yes");
   std::istringstream no_options_file("");
   NlpOutcome out;
+  out.solver = JerkSolver::ipopt;
   if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
     out.message = "Ipopt: initialisation failed";
     return out;

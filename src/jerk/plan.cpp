@@ -6,6 +6,7 @@
 #include "optimal/workspace.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -38,6 +39,47 @@ constexpr double kStateDefect = 1e-7;
 // A warm-started round that needs more iterations than this has stalled (they
 // take 10-70 on the test paths): restart it without the multipliers.
 constexpr int kWarmIterations = 200;
+
+// Every NLP solve of one plan: the iterations of each solver and the wall time.
+struct SolveLog {
+  int interior_point = 0, ipopt = 0;
+  double seconds = 0.0;  // [s]
+  template <class Solve>
+  NlpOutcome run(Solve&& solve) {
+    const auto start = std::chrono::steady_clock::now();
+    NlpOutcome out = solve();
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    (out.solver == JerkSolver::ipopt ? ipopt : interior_point) += out.iterations;
+    return out;
+  }
+};
+
+// Tightens, on every stage whose continuous maxima exceed a limit by more than
+// kJerkRefineThreshold, that limit there (the jerk on the stage; acceleration,
+// torque and speed at both its grid points).
+void tighten(const Problem& problem, const std::vector<StageMaxima>& checks, Tightening& tight) {
+  const auto& limits = problem.limits;
+  const auto shrink = [](double ratio) { return 1.0 / (ratio * (1.0 + kTightenMargin)); };
+  for (std::size_t k = 0; k < checks.size(); ++k) {
+    const StageMaxima& m = checks[k];
+    if (!(m.worst() > 1.0 + kJerkRefineThreshold)) continue;
+    for (int j = 0; j < 2; ++j) {
+      const double jr = m.jerk[j] / problem.jerk[j],
+                   ar = m.acceleration[j] / limits.acceleration[j];
+      if (jr > 1.0 + kJerkRefineThreshold) tight.jerk[k][j] *= shrink(jr);
+      for (const std::size_t i : {k, k + 1}) {
+        if (ar > 1.0 + kJerkRefineThreshold) tight.acceleration[i][j] *= shrink(ar);
+        if (limits.torque) {
+          const double tr = m.torque[j] / (*limits.torque)[j];
+          if (tr > 1.0 + kJerkRefineThreshold) tight.torque[i][j] *= shrink(tr);
+        }
+      }
+    }
+    const double speed = std::max(m.velocity_ratio, m.profile_ratio);
+    if (speed > 1.0 + kJerkRefineThreshold)
+      for (const std::size_t i : {k, k + 1}) tight.cap[i] *= shrink(speed);
+  }
+}
 
 void validate_problem(const Problem& p) {
   validate(p.arm);
@@ -81,6 +123,16 @@ JerkTimeLaw make_law(const Grid& grid, const Iterate& x, double& defect) {
 }
 
 }  // namespace
+
+#ifndef TWOLINK_WITH_IPOPT
+NlpOutcome solve_nlp(const Problem&, const Grid&, const Tightening&, const Iterate&, double,
+                     const JerkLimitedOptions&, const Multipliers*) {
+  NlpOutcome out;
+  out.solver = JerkSolver::ipopt;
+  out.message = "Ipopt: not built in (TWOLINK_WITH_IPOPT=OFF)";
+  return out;
+}
+#endif
 
 JerkLimitedResult plan_jerk_limited(const ArmParams& arm, const std::array<CubicSpline, 2>& path,
                                     const JointLimits& limits, const Vec2& jerk_limit,
@@ -141,18 +193,22 @@ JerkLimitedResult plan_jerk_limited(const ArmParams& arm, const std::array<Cubic
   }
   const double time_scale = std::max(bound.duration, lower);
   Tightening tight(n);
+  SolveLog log;
   // The dedicated interior point first; Ipopt from the same start where it fails.
   NlpOutcome out;
   if (options.interior_point)
-    out = solve_ipm(problem, grid, tight, start, time_scale, options, nullptr);
+    out = log.run(
+        [&] { return solve_ipm(problem, grid, tight, start, time_scale, options, nullptr); });
   if (out.status == JerkSolverStatus::not_converged) {
-    const int spent = out.iterations;
-    out = solve_nlp(problem, grid, tight, start, time_scale, options, nullptr);
-    out.iterations += spent;
+    if (!kIpoptBuiltIn)
+      throw detail::NotConverged{"jerk-limited solver: the interior point did not converge (" +
+                                 out.message + ") and the Ipopt fallback is not built in " +
+                                 "(TWOLINK_WITH_IPOPT=OFF): no motion returned"};
+    out = log.run(
+        [&] { return solve_nlp(problem, grid, tight, start, time_scale, options, nullptr); });
   }
   if (out.x.h.size() != n)
     throw detail::NotConverged{"jerk-limited solver: " + out.message + " (no solution returned)"};
-  r.iterations = out.iterations;
   double defect = 0.0;
   JerkTimeLaw law = make_law(grid, out.x, defect);
   std::vector<StageMaxima> checks;
@@ -168,26 +224,7 @@ JerkLimitedResult plan_jerk_limited(const ArmParams& arm, const std::array<Cubic
       over = over || m.worst() > 1.0 + kJerkRefineThreshold;
     }
     if (!over || r.refinements == options.max_refinements) break;
-    const auto shrink = [](double ratio) { return 1.0 / (ratio * (1.0 + kTightenMargin)); };
-    for (std::size_t k = 0; k < n; ++k) {
-      const StageMaxima& m = checks[k];
-      if (!(m.worst() > 1.0 + kJerkRefineThreshold)) continue;
-      for (int j = 0; j < 2; ++j) {
-        const double jr = m.jerk[j] / jerk_limit[j],
-                     ar = m.acceleration[j] / limits.acceleration[j];
-        if (jr > 1.0 + kJerkRefineThreshold) tight.jerk[k][j] *= shrink(jr);
-        for (const std::size_t i : {k, k + 1}) {
-          if (ar > 1.0 + kJerkRefineThreshold) tight.acceleration[i][j] *= shrink(ar);
-          if (limits.torque) {
-            const double tr = m.torque[j] / (*limits.torque)[j];
-            if (tr > 1.0 + kJerkRefineThreshold) tight.torque[i][j] *= shrink(tr);
-          }
-        }
-      }
-      const double speed = std::max(m.velocity_ratio, m.profile_ratio);
-      if (speed > 1.0 + kJerkRefineThreshold)
-        for (const std::size_t i : {k, k + 1}) tight.cap[i] *= shrink(speed);
-    }
+    tighten(problem, checks, tight);
     // Warm start with the last multipliers; where that stalls, Ipopt from the
     // last point alone (about twice the iterations, but robust).
     JerkLimitedOptions warm_options = options;
@@ -196,17 +233,25 @@ JerkLimitedResult plan_jerk_limited(const ArmParams& arm, const std::array<Cubic
     // The interior point continues only from its own solution (with its
     // multipliers); after an Ipopt round, Ipopt continues.
     if (options.interior_point && !out.duals.empty())
-      next = solve_ipm(problem, grid, tight, out.x, time_scale, warm_options, &out.duals);
-    if (next.status == JerkSolverStatus::not_converged && !out.multipliers.empty()) {
-      r.iterations += next.iterations;
-      next = solve_nlp(problem, grid, tight, out.x, time_scale, warm_options, &out.multipliers);
-    }
-    if (next.status == JerkSolverStatus::not_converged) {
-      r.iterations += next.iterations;
+      next = log.run([&] {
+        return solve_ipm(problem, grid, tight, out.x, time_scale, warm_options, &out.duals);
+      });
+    if (next.status == JerkSolverStatus::not_converged && !out.multipliers.empty())
+      next = log.run([&] {
+        return solve_nlp(problem, grid, tight, out.x, time_scale, warm_options, &out.multipliers);
+      });
+    if (next.status == JerkSolverStatus::not_converged && kIpoptBuiltIn) {
       const Multipliers none;
-      next = solve_nlp(problem, grid, tight, out.x, time_scale, options, &none);
+      next = log.run(
+          [&] { return solve_nlp(problem, grid, tight, out.x, time_scale, options, &none); });
+    } else if (next.status == JerkSolverStatus::not_converged) {
+      // Without Ipopt: the interior point once more from the last point, without
+      // the multipliers that stalled it.
+      next = log.run(
+          [&] { return solve_ipm(problem, grid, tight, out.x, time_scale, options, nullptr); });
+      if (next.status == JerkSolverStatus::not_converged)
+        next.message += "; the Ipopt fallback is not built in (TWOLINK_WITH_IPOPT=OFF)";
     }
-    r.iterations += next.iterations;
     if (next.x.h.size() != n || next.status == JerkSolverStatus::not_converged) {
       // Keep the last law; its checks stand (and decide the status).
       stalled = "; tightening round " + std::to_string(r.refinements + 1) + " stopped (" +
@@ -218,6 +263,12 @@ JerkLimitedResult plan_jerk_limited(const ArmParams& arm, const std::array<Cubic
   }
   r.status = out.status;
   r.solver_message = out.message + stalled;
+  r.solver = out.solver;
+  r.interior_point_iterations = log.interior_point;
+  r.ipopt_iterations = log.ipopt;
+  r.iterations = out.solver == JerkSolver::ipopt ? log.ipopt : log.interior_point;
+  r.solve_time_s = log.seconds;
+  r.round_stopped = !stalled.empty();
   if (law.duration() > kMaxJerkDuration)
     throw InputError("limits.jerk (" + num(jerk_limit[0]) + ", " + num(jerk_limit[1]) +
                      " rad/s^3) too small: the motion would take " + num(law.duration()) +

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -77,8 +78,11 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
   base.arc_length = plan.arc_length;
   base.path_speed = plan.path_speed;
   base.knot_arc_length = plan.knot_arc_length;
+  // The tip-speed cap bounds it too (alone where there is no profile; the planner
+  // has lowered a profile's breakpoints to it already).
   const std::function<double(double)> bound = [&](double s) {
-    return base.profile_bound(*problem.profile, s);
+    const double cap = problem.speed_limit.value_or(std::numeric_limits<double>::infinity());
+    return problem.profile ? std::min(base.profile_bound(*problem.profile, s), cap) : cap;
   };
   jerk::JerkLimitedOptions jo;
   jo.min_stages = options.min_stages;
@@ -86,13 +90,17 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
   jerk::Grid grid;
   const jerk::JerkLimitedResult r =
       jerk::plan_jerk_limited(arm, plan.path, problem.limits, *problem.limits.jerk,
-                              problem.profile ? &bound : nullptr, jo, grid);
+                              problem.profile || problem.speed_limit ? &bound : nullptr, jo, grid);
 
   const std::size_t n = grid.stages();
   JerkSolveReport report;
   report.jerk_free_duration = result.duration;
   report.stages = n;
+  report.solver = r.solver == jerk::JerkSolver::ipopt ? "ipopt" : "interior_point";
   report.iterations = r.iterations;
+  report.interior_point_iterations = r.interior_point_iterations;
+  report.ipopt_iterations = r.ipopt_iterations;
+  report.solve_time_s = r.solve_time_s;
   report.converged = r.status != jerk::JerkSolverStatus::not_converged;
   report.solver_message = r.solver_message;
   plan.jerk = std::move(report);
@@ -143,7 +151,7 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
   plan.profile_shortfalls.clear();
   plan.max_profile_excess = 0.0;
   if (problem.profile) report_jerk_profile(problem, grid, plan, result);
-  return {r.max_jerk, r.max_torque};
+  return {r.max_jerk, r.max_torque, r.round_stopped};
 }
 
 }  // namespace twolink::detail

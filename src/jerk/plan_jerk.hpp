@@ -14,6 +14,10 @@ namespace twolink::detail {
 struct JerkStageMaxima {
   Vec2 jerk = Vec2::Zero();    // [rad/s^3]
   Vec2 torque = Vec2::Zero();  // [N m]
+  // A tightening round failed and the law is the one of the round before: where
+  // that law exceeds a limit, the solve made no progress (not_converged), it is
+  // not a plan over its limits.
+  bool round_stopped = false;
 };
 
 /// Replaces plan.law, knot_grid, arc lengths, waypoints, profile report and

@@ -88,6 +88,9 @@ enum class JerkSolverStatus {
                   // last iterate
 };
 
+/// Which solver an outcome is from.
+enum class JerkSolver { interior_point, ipopt };
+
 struct JerkLimitedResult {
   JerkTimeLaw law;
   // Maxima over the continuous trajectory (every stage sampled, the largest
@@ -101,9 +104,14 @@ struct JerkLimitedResult {
   bool limits_ok = false;                // limit_ratio <= 1 + kJerkLimitTolerance
   JerkSolverStatus status = JerkSolverStatus::not_converged;
   std::string
-      solver_message;   // the last solve's status, in words ("interior point: ..." or "Ipopt: ...")
-  int iterations = 0;   // solver iterations, all solves (interior point and Ipopt)
-  int refinements = 0;  // tightening rounds used
+      solver_message;  // the last solve's status, in words ("interior point: ..." or "Ipopt: ...")
+  JerkSolver solver = JerkSolver::interior_point;  // the one whose solution is the law
+  int iterations = 0;                              // iterations of that solver, every solve
+  int interior_point_iterations = 0;               // every attempt of the interior point
+  int ipopt_iterations = 0;                        // every solve of the Ipopt fallback
+  double solve_time_s = 0.0;                       // [s] wall time of every solve (steady clock)
+  int refinements = 0;                             // tightening rounds used
+  bool round_stopped = false;       // a tightening round failed: the law is the round's before
   std::size_t stages = 0;           // grid stages
   double jerk_free_estimate = 0.0;  // [s] duration of the internal jerk-free bound
 };

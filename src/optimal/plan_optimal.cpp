@@ -166,8 +166,10 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Planner
   }
   finish_limit_checks(result, kOptimalLimitTolerance);
   const auto& jerk = result.optimal()->jerk;
-  if (jerk && !jerk->converged) {
+  const bool stuck = jerk_maxima && jerk_maxima->round_stopped && !result.limits_ok();
+  if (jerk && (!jerk->converged || stuck)) {
     std::string message = "jerk-limited solve not converged: " + jerk->solver_message;
+    if (stuck) message += ", and that law exceeds a limit";
     if (!result.status.ok()) message += "; " + result.status.message;
     result.status = {StatusCode::not_converged, std::move(message)};
   }
