@@ -35,9 +35,13 @@ struct Grid {
 /// variables: arc length over the path length L, time over the time scale T (both
 /// the interior point and Ipopt solve in these, where the unknowns are of order 1).
 struct ScaledPath {
-  ScaledPath(const Grid& grid, double length, double time_scale);
-  std::vector<Vec2> d1, d2, A, B;  // n + 1: at the nodes
-  std::vector<Vec2> d3;            // n: on the stages
+  ScaledPath() = default;
+  ScaledPath(const Grid& grid, double length, double time_scale) {
+    assign(grid, length, time_scale);
+  }
+  void assign(const Grid& grid, double length, double time_scale);  // keeps the arrays
+  std::vector<Vec2> d1, d2, A, B;                                   // n + 1: at the nodes
+  std::vector<Vec2> d3;                                             // n: on the stages
 };
 
 /// The problem as given, validated.

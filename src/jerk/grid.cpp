@@ -120,7 +120,7 @@ JerkFreeBound jerk_free_bound(const Problem& problem, const Grid& grid) {
   return b;
 }
 
-ScaledPath::ScaledPath(const Grid& grid, double length, double time_scale) {
+void ScaledPath::assign(const Grid& grid, double length, double time_scale) {
   const double L = length, T = time_scale;
   const std::size_t nodes = grid.nodes.size();
   d1.resize(nodes), d2.resize(nodes), A.resize(nodes), B.resize(nodes);

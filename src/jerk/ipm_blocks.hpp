@@ -1,6 +1,5 @@
-// Internal to the dedicated interior point (ipm.cpp, ipm_blocks.cpp, ipm_kkt.cpp):
-// the block LDL^T of the 7x7 stage blocks, the block tridiagonal Newton system and
-// the interior point on the transcription (see ipm.cpp for the method).
+// Internal to the dedicated interior point (ipm.hpp): the block LDL^T of the 7x7
+// stage blocks and the block tridiagonal Newton system (see ipm.cpp for the method).
 #pragma once
 
 #include "jerk/detail.hpp"
@@ -128,58 +127,6 @@ struct BlockSystem {
 
   // y = K x with the regularisation.
   void multiply(const double* x, double* y, double delta_w, double delta_c) const;
-};
-
-// ---- the interior point on the transcription ------------------------------
-class Ipm {
- public:
-  Ipm(const Problem& problem, const Grid& grid, const Tightening& tight, double time_scale);
-
-  // Positions in the Newton system: block k = [lambda_{k-1,1}, lambda_{k-1,2},
-  // sdot_k, sddot_k, h_k, v_k, lambda_k0] (the first block's two leading and
-  // the last block's three trailing positions are unused identity rows).
-  static std::size_t posx(std::size_t i, int w) { return kB * i + 2 + static_cast<std::size_t>(w); }
-  static std::size_t posl(std::size_t k, int r) {
-    return r == 0 ? kB * k + 6 : kB * (k + 1) + static_cast<std::size_t>(r - 1);
-  }
-
-  NlpOutcome solve(const Iterate& start, const JerkLimitedOptions& options, const IpmDuals* warm,
-                   double mu_init);
-
- private:
-  static std::size_t idx(std::size_t i, int w) { return 4 * i + static_cast<std::size_t>(w); }
-  std::size_t node_row(std::size_t i) const { return 4 * n_ + nr_ * (i - 1); }
-
-  void constraints(const std::vector<double>& x, std::vector<double>& ce,
-                   std::vector<double>& ci) const;
-  // gx = J_E^T lambda + J_I^T y (plus the objective gradient).
-  void gradient(const std::vector<double>& x, const std::vector<double>& lam,
-                const std::vector<double>& y, std::vector<double>& gx) const;
-  // out = J_I dx
-  void jac_i(const std::vector<double>& x, const std::vector<double>& dx,
-             std::vector<double>& out) const;
-  // The condensed matrix (without regularisation) into sys_.
-  void assemble(const std::vector<double>& x, const std::vector<double>& lam,
-                const std::vector<double>& y, const std::vector<double>& sigma_x,
-                const std::vector<double>& sigma_s);
-  // Merit: barrier objective and l1 constraint violation.
-  double barrier(const std::vector<double>& x, const std::vector<double>& s, double mu) const;
-  double violation(const std::vector<double>& ce, const std::vector<double>& ci,
-                   const std::vector<double>& s) const;
-
-  std::size_t n_;
-  bool torque_;
-  double length_, time_;
-  std::size_t nr_ = 2, nx_ = 0, mi_ = 0;
-  ScaledPath path_;
-  std::vector<double> step_;
-  std::vector<double> xl_, xu_, gl_, gu_;
-  std::vector<char> fixed_;
-  std::vector<std::size_t> identity_;
-  BlockSystem sys_;
-
- public:
-  int soc_ = 0;
 };
 
 }  // namespace twolink::jerk::ipm

@@ -1,17 +1,20 @@
 // The interior point's view of the transcription (ipm.cpp): unknowns, bounds and
 // scaling, the constraint residuals, gradients and Jacobian products, the condensed
 // Newton matrix and the merit terms.
-#include "jerk/ipm_blocks.hpp"
+#include "jerk/ipm.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace twolink::jerk::ipm {
 
-Ipm::Ipm(const Problem& problem, const Grid& grid, const Tightening& tight, double time_scale)
-    : n_(grid.stages()), torque_(problem.limits.torque.has_value()),
-      length_(grid.nodes.back().s - grid.nodes.front().s), time_(time_scale),
-      path_(grid, length_, time_) {
+void Ipm::setup(const Problem& problem, const Grid& grid, const Tightening& tight,
+                double time_scale) {
+  n_ = grid.stages();
+  torque_ = problem.limits.torque.has_value();
+  length_ = grid.nodes.back().s - grid.nodes.front().s;
+  time_ = time_scale;
+  path_.assign(grid, length_, time_);
   const double L = length_, T = time_;
   step_.resize(n_);
   for (std::size_t k = 0; k < n_; ++k) step_[k] = grid.step(k) / L;
@@ -30,6 +33,8 @@ Ipm::Ipm(const Problem& problem, const Grid& grid, const Tightening& tight, doub
       xl_[idx(i, 0)] = 0.0;
       const double cap = grid.nodes[i].cap * tight.cap[i] * speed;
       if (std::isfinite(cap)) xu_[idx(i, 0)] = cap;
+      // A cap of 0 (the bound stops the tip there) leaves no interior: sdot is fixed.
+      if (!(xu_[idx(i, 0)] > 0.0)) fixed_[idx(i, 0)] = 1, xu_[idx(i, 0)] = 0.0;
     }
     if (i < n_) xl_[idx(i, 2)] = 0.0;
   }
@@ -53,19 +58,30 @@ Ipm::Ipm(const Problem& problem, const Grid& grid, const Tightening& tight, doub
       }
     }
   sys_.resize(n_ + 1);
-  std::vector<char> used((n_ + 1) * kB, 0);
+  used_.assign((n_ + 1) * kB, 0);
+  identity_.clear();
   for (std::size_t q = 0; q < nx_; ++q) {
     const std::size_t P = posx(q / 4, static_cast<int>(q % 4));
-    used[P] = 1;
+    used_[P] = 1;
     if (fixed_[q])
       identity_.push_back(P);
     else
       sys_.reg_w[P] = 1.0;
   }
   for (std::size_t k = 0; k < n_; ++k)
-    for (int r = 0; r < 3; ++r) used[posl(k, r)] = 1, sys_.reg_c[posl(k, r)] = 1.0;
-  for (std::size_t P = 0; P < used.size(); ++P)
-    if (!used[P]) identity_.push_back(P);
+    for (int r = 0; r < 3; ++r) used_[posl(k, r)] = 1, sys_.reg_c[posl(k, r)] = 1.0;
+  for (std::size_t P = 0; P < used_.size(); ++P)
+    if (!used_[P]) identity_.push_back(P);
+  // The iteration's arrays at their sizes (kept between solves).
+  const std::size_t nk = (n_ + 1) * kB;
+  for (auto* v : {&sigma_x_, &rx_, &dx_, &dzl_, &dzu_, &xt_}) v->resize(nx_);
+  for (auto* v : {&sigma_s_, &rs_, &qres_, &w_, &ds_, &dy_, &dzls_, &dzus_, &st_, &q2_})
+    v->resize(mi_);
+  for (auto* v : {&rhs_, &sol_, &res_, &rhs2_}) v->resize(nk);
+  dlam_.resize(3 * n_);
+  e2_.resize(3 * n_);
+  zero_lam_.assign(3 * n_, 0.0);
+  filter_.reserve(kMaxIterations + 1);  // one entry per iteration at most
 }
 
 void Ipm::constraints(const std::vector<double>& x, std::vector<double>& ce,
