@@ -39,6 +39,10 @@ target_link_libraries(test_optimal PRIVATE twolink_io)
 
 twolink_add_test(test_jerk)
 
+twolink_add_test(test_ipm)
+# The interior point is internal (src/jerk/ipm.hpp).
+target_include_directories(test_ipm PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 twolink_add_test(test_dynamics)
 # orocos_kdl (Debian) exports no imported target: its variables instead.
 target_include_directories(test_dynamics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

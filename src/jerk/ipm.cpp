@@ -14,6 +14,8 @@
 // (the caller then runs Ipopt), never returned as a solution.
 #include "jerk/ipm.hpp"
 
+#include "check.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -43,6 +45,9 @@ constexpr double kZeroPivot = 1e-14;
 // residual is this small relative to the right-hand side.
 constexpr int kRefineSteps = 3;
 constexpr double kRefineResidual = 1e-12;
+// A solve that stops with its constraints violated by more than this many times
+// its tolerance has not found a feasible point: reported as locally infeasible.
+constexpr double kInfeasibleFactor = 100.0;
 // Halvings of a step that rounding would put on a bound: 2^-64 of a step is
 // below the last bit of any gap it could close.
 constexpr int kBoundaryHalvings = 64;
@@ -259,12 +264,26 @@ double Ipm::step_to_boundary() const {
                   fraction_to_boundary(s_, ds_, gl_, gu_, tau_, nullptr));
 }
 
+double Ipm::primal_violation() const {
+  double v = 0.0;
+  for (double c : ce_) v = std::max(v, std::abs(c));
+  for (std::size_t r = 0; r < mi_; ++r) v = std::max(v, std::abs(ci_[r] - s_[r]));
+  return v;
+}
+
 void Ipm::write_outcome(NlpOutcome& out) const {
   const double L = length_, T = time_;
   out.solver = JerkSolver::interior_point;
   out.status =
       failure_ == Failure::none ? JerkSolverStatus::converged : JerkSolverStatus::not_converged;
   out.message.assign("interior point: ").append(describe(failure_));
+  if (failure_ != Failure::none && failure_ != Failure::invalid_number &&
+      primal_violation() > kInfeasibleFactor * tolerance_)
+    out.message.append("; the constraints stay violated by ")
+        .append(detail::num(primal_violation()))
+        .append(" (scaled; tolerance ")
+        .append(detail::num(tolerance_))
+        .append("): locally infeasible");
   out.x.sdot.resize(n_ + 1);
   out.x.sddot.resize(n_ + 1);
   out.x.h.resize(n_);
@@ -298,6 +317,7 @@ void Ipm::solve(const Iterate& start, const JerkLimitedOptions& options, const I
   filter_reset_ = true;
   filter_.clear();
   failure_ = Failure::none;
+  tolerance_ = options.tolerance;
   const double tol = options.tolerance, mu_min = tol / 10.0;
   const int max_iter = std::min(options.max_iterations, kMaxIterations);
   int iter = 0;

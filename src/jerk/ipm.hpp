@@ -37,8 +37,7 @@ enum class Failure { none, invalid_number, iteration_limit, no_inertia, line_sea
 class Ipm {
  public:
   /// The bounds and scaling of the transcription on `grid`; keeps the arrays.
-  void setup(const Problem& problem, const Grid& grid, const Tightening& tight,
-             double time_scale);
+  void setup(const Problem& problem, const Grid& grid, const Tightening& tight, double time_scale);
 
   /// One attempt from `start` (warm: its multipliers, with a smaller bound push)
   /// with the barrier parameter mu_init; the outcome into `out`.
@@ -72,6 +71,7 @@ class Ipm {
   double step_to_boundary() const;               // of x and the slacks
   bool line_search();                            // accepts a step into x_, s_, lam_, y_
   void update_bound_duals(double alpha);
+  double primal_violation() const;  // largest |c_E|, |c_I - s| at the iterate (infeasibility)
   void write_outcome(NlpOutcome& out) const;
 
   // Transcription pieces (ipm_kkt.cpp).
@@ -117,7 +117,7 @@ class Ipm {
   std::vector<double> xt_, st_, cet_, cit_, e2_, q2_, rhs2_;
   std::vector<double> sol_keep_, dx_keep_, ds_keep_, dlam_keep_, dy_keep_;
   std::vector<std::pair<double, double>> filter_;  // (theta, phi) pairs
-  double mu_ = 0.0, tau_ = 0.0;
+  double mu_ = 0.0, tau_ = 0.0, tolerance_ = 0.0;
   double delta_w_ = 0.0, delta_c_ = 0.0, delta_w_last_ = 0.0;
   double theta_max_ = 0.0, theta_min_ = 0.0;
   bool filter_reset_ = true;
