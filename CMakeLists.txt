@@ -106,7 +106,7 @@ add_library(twolink
   src/optimal/plan_optimal.cpp
   src/result.cpp
   src/planner.cpp
-  src/jerk/grid.cpp src/jerk/ipm.cpp src/jerk/ipm_step.cpp src/jerk/ipm_blocks.cpp src/jerk/ipm_kkt.cpp src/jerk/check.cpp src/jerk/law.cpp src/jerk/plan.cpp
+  src/jerk/grid.cpp src/jerk/ipm.cpp src/jerk/ipm_step.cpp src/jerk/ipm_blocks.cpp src/jerk/ipm_kkt.cpp src/jerk/check.cpp src/jerk/plan.cpp
   src/jerk/seven_segment.cpp src/jerk/start.cpp src/jerk/plan_jerk.cpp)
 add_library(twolink::twolink ALIAS twolink)
 target_include_directories(twolink PUBLIC

@@ -7,6 +7,7 @@
 #include <twolink/result.hpp>
 #include <twolink/trajectory.hpp>
 
+#include "jerk/workspace.hpp"
 #include "optimal/workspace.hpp"
 
 namespace twolink::detail {
@@ -14,6 +15,7 @@ namespace twolink::detail {
 struct PlannerWorkspace {
   TrajectoryWorkspace trajectory;
   OptimalWorkspace optimal;
+  jerk::JerkWorkspace jerk;  // the jerk-limited solve of the optimal method
 };
 
 /// The paper's method. Throws InputError on invalid input.

@@ -10,8 +10,8 @@
 
 #include <twolink/arm.hpp>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <limits>
@@ -203,12 +203,9 @@ struct LinePath {
                          BoundaryCondition::natural()),
              CubicSpline(knots_s, std::vector<double>(knots_s.size(), 1.0),
                          BoundaryCondition::natural(), BoundaryCondition::natural())},
-        limits(loose_limits()),
-        problem{arm, path, limits, Vec2(jerk, jerk), nullptr} {
-    JerkLimitedOptions o;
-    o.min_stages = 1;  // one stage per knot interval
-    o.end_grading = 0;
-    grid = make_grid(problem, o);
+        limits(loose_limits()), problem{arm, path, limits, Vec2(jerk, jerk), nullptr} {
+    std::vector<std::pair<std::size_t, double>> scratch;
+    make_grid(problem, 1, 0, scratch, grid);  // one stage per knot interval, no grading
   }
 };
 
@@ -221,11 +218,13 @@ TEST(IpmSolve, ThreeStageLineConvergesToTheBangBangOptimum) {
   LinePath line({0.0, L / 12.0, 11.0 * L / 12.0, L}, J);
   ASSERT_EQ(line.grid.stages(), 3u);
   double start_duration = 0.0;
-  const Iterate start = feasible_start(line.problem, line.grid, start_duration, false);
+  Iterate start;
+  feasible_start(line.problem, line.grid, start_duration, false, start);
   EXPECT_GT(start_duration, 4.0 * tau);  // the start is slower than the optimum
-  JerkLimitedOptions options;
-  const NlpOutcome out =
-      solve_ipm(line.problem, line.grid, Tightening(3), start, start_duration, options, nullptr);
+  ipm::Ipm ipm;
+  NlpOutcome out;
+  solve_ipm(line.problem, line.grid, Tightening(3), start, start_duration, JerkSolverSettings{},
+            nullptr, ipm, out);
   ASSERT_EQ(out.status, JerkSolverStatus::converged) << out.message;
   EXPECT_EQ(out.message, "interior point: converged");
   EXPECT_GT(out.iterations, 0);
@@ -249,10 +248,12 @@ TEST(IpmSolve, TwoStageLineIsInfeasibleAndNotConverged) {
   LinePath line({0.0, 1.0, 2.0}, 1.0);
   ASSERT_EQ(line.grid.stages(), 2u);
   double start_duration = 0.0;
-  const Iterate start = feasible_start(line.problem, line.grid, start_duration, false);
-  JerkLimitedOptions options;
-  const NlpOutcome out =
-      solve_ipm(line.problem, line.grid, Tightening(2), start, start_duration, options, nullptr);
+  Iterate start;
+  feasible_start(line.problem, line.grid, start_duration, false, start);
+  ipm::Ipm ipm;
+  NlpOutcome out;
+  solve_ipm(line.problem, line.grid, Tightening(2), start, start_duration, JerkSolverSettings{},
+            nullptr, ipm, out);
   EXPECT_EQ(out.status, JerkSolverStatus::not_converged);
   EXPECT_NE(out.message.find("locally infeasible"), std::string::npos) << out.message;
   EXPECT_NE(out.message.find("stay violated by"), std::string::npos) << out.message;

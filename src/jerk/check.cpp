@@ -25,7 +25,7 @@ constexpr int kPeakBits = 10;
 
 // Every checked quantity (absolute values) at time tau into stage k.
 std::array<double, kQuantities> quantities(const Problem& problem, const Grid& grid,
-                                           const JerkTimeLaw& law, std::size_t k, double tau) {
+                                           const TimeLaw& law, std::size_t k, double tau) {
   const double v = law.sdddot[k], u0 = law.sddot[k], sd0 = law.sdot[k];
   const double s = std::clamp(law.s[k] + ((v * tau / 6.0 + 0.5 * u0) * tau + sd0) * tau,
                               grid.nodes[k].s, grid.nodes[k + 1].s);
@@ -58,14 +58,10 @@ std::array<double, kQuantities> quantities(const Problem& problem, const Grid& g
 
 }  // namespace
 
-double StageMaxima::worst() const {
-  return std::max({velocity_ratio, acceleration_ratio, jerk_ratio, torque_ratio, profile_ratio});
-}
-
-std::vector<StageMaxima> check_law(const Problem& problem, const Grid& grid,
-                                   const JerkTimeLaw& law) {
+void check_law(const Problem& problem, const Grid& grid, const TimeLaw& law,
+               std::vector<detail::StageCheck>& out) {
   const std::size_t n = grid.stages();
-  std::vector<StageMaxima> out(n);
+  out.resize(n);
   std::array<std::array<double, kQuantities>, kSamples + 1> q{};
   for (std::size_t k = 0; k < n; ++k) {
     const double h = law.t[k + 1] - law.t[k];
@@ -82,7 +78,8 @@ std::vector<StageMaxima> check_law(const Problem& problem, const Grid& grid,
           q[arg][c], detail::bracket_max(value, h * std::max(arg - 1, 0) / kSamples,
                                          h * std::min(arg + 1, kSamples) / kSamples, kPeakBits));
     }
-    StageMaxima& m = out[k];
+    detail::StageCheck& m = out[k];
+    m = detail::StageCheck{};
     const auto& lim = problem.limits;
     for (int j = 0; j < 2; ++j) {
       m.velocity[j] = best[j];
@@ -96,7 +93,6 @@ std::vector<StageMaxima> check_law(const Problem& problem, const Grid& grid,
     }
     m.profile_ratio = best[8];
   }
-  return out;
 }
 
 }  // namespace twolink::jerk

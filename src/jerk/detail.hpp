@@ -3,6 +3,8 @@
 #pragma once
 
 #include "jerk/solver.hpp"
+#include "optimal/path.hpp"
+#include "stage_check.hpp"
 
 #include <array>
 #include <functional>
@@ -12,14 +14,10 @@
 
 namespace twolink::jerk {
 
-/// What the constraints need at one grid point s (phi derivatives exact).
-struct Node {
-  double s = 0.0;  // [m]
-  std::size_t piece =
-      0;  // spline piece of the stage that starts here (the last: of the one ending here)
-  Vec2 phi, d1, d2;  // phi(s) [rad], phi_s, phi_ss
-  double w = 0.0;    // |J phi_s|: tip speed per unit sdot
-  Vec2 A, B, g;      // joint torque tau = A sddot + B sdot^2 + g [N m]
+/// What the constraints need at one grid point s: the optimal method's path
+/// point (piece: of the stage that starts here, the last node's of the one ending
+/// there; torque tau = A sddot + B sdot^2 + g) and the bound on sdot.
+struct Node : detail::PathPoint {
   double cap = 0.0;  // bound on sdot from the velocity limits and the profile [m/s]
 };
 
@@ -56,8 +54,10 @@ struct Problem {
 Node make_node(const Problem& problem, std::size_t piece, double s);
 
 /// Every knot interval split evenly into stages no longer than length / min_stages,
-/// the first and last stage further split geometrically (options.end_grading).
-Grid make_grid(const Problem& problem, const JerkLimitedOptions& options);
+/// the first and last stage further split geometrically (end_grading times) into
+/// `grid`; `scratch` holds the (piece, s) pairs.
+void make_grid(const Problem& problem, int min_stages, int end_grading,
+               std::vector<std::pair<std::size_t, double>>& scratch, Grid& grid);
 
 /// A jerk-free speed bound: forward and backward passes of constant sddot per
 /// stage under the acceleration and torque limits, below every node's cap.
@@ -67,7 +67,7 @@ struct JerkFreeBound {
   std::vector<double> sdot;
   double duration = 0.0;
 };
-JerkFreeBound jerk_free_bound(const Problem& problem, const Grid& grid);
+void jerk_free_bound(const Problem& problem, const Grid& grid, JerkFreeBound& bound);
 
 /// Per-stage and per-node tightening factors (1: the limit itself) and caps.
 struct Tightening {
@@ -75,9 +75,13 @@ struct Tightening {
   std::vector<Vec2> acceleration;  // per node
   std::vector<Vec2> torque;        // per node
   std::vector<double> cap;         // per node, factor on Node::cap
-  explicit Tightening(std::size_t stages = 0)
-      : jerk(stages, Vec2::Ones()), acceleration(stages + 1, Vec2::Ones()),
-        torque(stages + 1, Vec2::Ones()), cap(stages + 1, 1.0) {}
+  explicit Tightening(std::size_t stages = 0) { reset(stages); }
+  void reset(std::size_t stages) {  // no tightening; keeps the arrays
+    jerk.assign(stages, Vec2::Ones());
+    acceleration.assign(stages + 1, Vec2::Ones());
+    torque.assign(stages + 1, Vec2::Ones());
+    cap.assign(stages + 1, 1.0);
+  }
 };
 
 /// The NLP's unknowns in SI units.
@@ -86,11 +90,12 @@ struct Iterate {
   std::vector<double> h, v;         // per stage: duration [s], jerk of s [m/s^3]
 };
 
-/// A feasible start: a 7-segment profile of s under limits on sdot, sddot and
-/// s''' that keep every joint limit on the whole path; its duration [s]. With
-/// `torque` false the torque limits are left out (where gravity alone exceeds
-/// them somewhere, no such profile keeps them: the NLP starts infeasible).
-Iterate feasible_start(const Problem& problem, const Grid& grid, double& duration, bool torque);
+/// A feasible start into `start`: a 7-segment profile of s under limits on sdot,
+/// sddot and s''' that keep every joint limit on the whole path; its duration
+/// [s]. With `torque` false the torque limits are left out (where gravity alone
+/// exceeds them somewhere, no such profile keeps them: the NLP starts infeasible).
+void feasible_start(const Problem& problem, const Grid& grid, double& duration, bool torque,
+                    Iterate& start);
 
 /// The solver's multipliers in its scaled units (bounds below and above, then
 /// constraints), to warm-start the next solve on the same grid.
@@ -107,6 +112,15 @@ struct IpmDuals {
 };
 
 struct NlpOutcome {
+  /// Ready for the next solve: not converged, no solution (the arrays kept).
+  void reset() {
+    status = JerkSolverStatus::not_converged;
+    x.h.clear();
+    multipliers.lambda.clear();
+    duals.lambda.clear();
+    message.clear();
+    iterations = 0;
+  }
   JerkSolver solver = JerkSolver::interior_point;
   Iterate x;
   Multipliers multipliers;  // Ipopt's
@@ -123,34 +137,33 @@ inline constexpr bool kIpoptBuiltIn = true;
 inline constexpr bool kIpoptBuiltIn = false;
 #endif
 
-/// Solves the transcription on `grid` from `start` with Ipopt; time_scale [s] sets
-/// the NLP's unit of time (about the duration). Without the fallback built in:
-/// not_converged at once, saying so.
-NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
-                     const Iterate& start, double time_scale, const JerkLimitedOptions& options,
-                     const Multipliers* warm);
+/// Solves the transcription on `grid` from `start` with Ipopt into `out`;
+/// time_scale [s] sets the NLP's unit of time (about the duration). Without the
+/// fallback built in: not_converged at once, saying so.
+void solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
+               const Iterate& start, double time_scale, const JerkSolverSettings& settings,
+               const Multipliers* warm, NlpOutcome& out);
+
+namespace ipm {
+class Ipm;
+}
 
 /// The same transcription solved by a primal-dual interior point written for its
-/// stage structure (src/jerk/ipm.cpp): block-tridiagonal Newton systems, O(n)
-/// per iteration. `warm`, when not null, starts from those multipliers with a
-/// small barrier parameter (a tightening round). not_converged when it fails:
-/// the caller falls back to solve_nlp.
-NlpOutcome solve_ipm(const Problem& problem, const Grid& grid, const Tightening& tightening,
-                     const Iterate& start, double time_scale, const JerkLimitedOptions& options,
-                     const IpmDuals* warm);
+/// stage structure (src/jerk/ipm.cpp) into `out`: block-tridiagonal Newton
+/// systems, O(n) per iteration. `warm`, when not null, starts from those
+/// multipliers with a small barrier parameter (a tightening round). not_converged
+/// when it fails: the caller falls back to solve_nlp. `ipm` keeps its arrays.
+void solve_ipm(const Problem& problem, const Grid& grid, const Tightening& tightening,
+               const Iterate& start, double time_scale, const JerkSolverSettings& settings,
+               const IpmDuals* warm, ipm::Ipm& ipm, NlpOutcome& out);
 
-/// Maxima of one stage of the continuous law.
-struct StageMaxima {
-  Vec2 velocity = Vec2::Zero(), acceleration = Vec2::Zero(), jerk = Vec2::Zero(),
-       torque = Vec2::Zero();
-  // Largest ratios to the limits, per kind (0 for a limit not given).
-  double velocity_ratio = 0.0, acceleration_ratio = 0.0, jerk_ratio = 0.0, torque_ratio = 0.0,
-         profile_ratio = 0.0;
-  double worst() const;
-};
+/// The continuous maxima of every stage of `law` (stages = grid stages) into
+/// `checks`: velocity, acceleration, jerk and torque with their ratios, and the
+/// tip speed over its bound as profile_ratio.
+void check_law(const Problem& problem, const Grid& grid, const TimeLaw& law,
+               std::vector<detail::StageCheck>& checks);
 
-/// The continuous maxima of every stage of `law` (stages = grid stages).
-std::vector<StageMaxima> check_law(const Problem& problem, const Grid& grid,
-                                   const JerkTimeLaw& law);
+/// The largest ratio of a stage check to its limits, the tip-speed bound included.
+inline double worst(const detail::StageCheck& c) { return std::max(c.worst(), c.profile_ratio); }
 
 }  // namespace twolink::jerk

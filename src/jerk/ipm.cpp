@@ -295,6 +295,9 @@ void Ipm::write_outcome(NlpOutcome& out) const {
     out.x.h[i] = x_[idx(i, 2)] * T;
     out.x.v[i] = x_[idx(i, 3)] * L / (T * T * T);
   }
+  out.multipliers.lambda.clear();  // Ipopt's: none from here
+  out.multipliers.z_lower.clear();
+  out.multipliers.z_upper.clear();
   out.duals.lambda = lam_;
   out.duals.y = y_;
   out.duals.zl = zl_;
@@ -303,7 +306,7 @@ void Ipm::write_outcome(NlpOutcome& out) const {
   out.duals.zus = zus_;
 }
 
-void Ipm::solve(const Iterate& start, const JerkLimitedOptions& options, const IpmDuals* warm,
+void Ipm::solve(const Iterate& start, const JerkSolverSettings& options, const IpmDuals* warm,
                 double mu_init, NlpOutcome& out) {
   const bool hot =
       warm && !warm->lambda.empty() && warm->lambda.size() == 3 * n_ && warm->y.size() == mi_;
@@ -356,24 +359,21 @@ void Ipm::solve(const Iterate& start, const JerkLimitedOptions& options, const I
 
 }  // namespace ipm
 
-NlpOutcome solve_ipm(const Problem& problem, const Grid& grid, const Tightening& tightening,
-                     const Iterate& start, double time_scale, const JerkLimitedOptions& options,
-                     const IpmDuals* warm) {
-  ipm::Ipm ipm;
+void solve_ipm(const Problem& problem, const Grid& grid, const Tightening& tightening,
+               const Iterate& start, double time_scale, const JerkSolverSettings& settings,
+               const IpmDuals* warm, ipm::Ipm& ipm, NlpOutcome& out) {
   ipm.setup(problem, grid, tightening, time_scale);
-  NlpOutcome out;
   if (warm) {
-    ipm.solve(start, options, warm, kWarmMu, out);
-    return out;
+    ipm.solve(start, settings, warm, kWarmMu, out);
+    return;
   }
   // From the feasible start: a small barrier parameter first (fewest iterations
   // on path H), Ipopt's default where that stalls.
-  ipm.solve(start, options, nullptr, kColdMu, out);
-  if (out.status != JerkSolverStatus::not_converged) return out;
+  ipm.solve(start, settings, nullptr, kColdMu, out);
+  if (out.status != JerkSolverStatus::not_converged) return;
   const int spent = out.iterations;
-  ipm.solve(start, options, nullptr, kDefaultMu, out);
+  ipm.solve(start, settings, nullptr, kDefaultMu, out);
   out.iterations += spent;
-  return out;
 }
 
 }  // namespace twolink::jerk

@@ -41,7 +41,7 @@ class Ipm {
 
   /// One attempt from `start` (warm: its multipliers, with a smaller bound push)
   /// with the barrier parameter mu_init; the outcome into `out`.
-  void solve(const Iterate& start, const JerkLimitedOptions& options, const IpmDuals* warm,
+  void solve(const Iterate& start, const JerkSolverSettings& options, const IpmDuals* warm,
              double mu_init, NlpOutcome& out);
 
   // Positions in the Newton system: block k = [lambda_{k-1,1}, lambda_{k-1,2},

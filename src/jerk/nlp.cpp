@@ -324,20 +324,20 @@ std::string describe(Ipopt::SolverReturn s) {
 
 }  // namespace
 
-NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
-                     const Iterate& start, double time_scale, const JerkLimitedOptions& options,
-                     const Multipliers* warm) {
+void solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
+               const Iterate& start, double time_scale, const JerkSolverSettings& options,
+               const Multipliers* warm, NlpOutcome& out) {
   Ipopt::SmartPtr<Transcription> nlp =
       new Transcription(problem, grid, tightening, start, time_scale, warm);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   std::istringstream no_options_file("");
-  NlpOutcome out;
+  out.reset();
   out.solver = JerkSolver::ipopt;
   if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
     out.message = "Ipopt: initialisation failed";
-    return out;
+    return;
   }
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
@@ -363,7 +363,6 @@ NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening&
   out.status = nlp->status == Ipopt::SUCCESS                    ? JerkSolverStatus::converged
                : nlp->status == Ipopt::STOP_AT_ACCEPTABLE_POINT ? JerkSolverStatus::acceptable
                                                                 : JerkSolverStatus::not_converged;
-  return out;
 }
 
 }  // namespace twolink::jerk

@@ -4,8 +4,10 @@
 
 #include "check.hpp"
 #include "jerk/detail.hpp"
+#include "jerk/workspace.hpp"
 #include "optimal/path.hpp"
-#include "optimal/workspace.hpp"
+#include "optimal/shortfalls.hpp"
+#include "outcomes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,7 +41,7 @@ void report_jerk_profile(const Problem& problem, const jerk::Grid& grid, Optimal
       compare_knot_speeds(std::move(knot_speed), std::move(knot_profile_speed));
 
   plan.max_profile_excess = -std::numeric_limits<double>::infinity();
-  std::optional<ProfileShortfall> open;
+  ShortfallTracker shortfalls;
   const std::size_t n = law.sdddot.size();
   for (std::size_t i = 0; i <= n; ++i) {
     for (int q = 0; q < (i == n ? 1 : kProfileSamples); ++q) {
@@ -50,19 +52,7 @@ void report_jerk_profile(const Problem& problem, const jerk::Grid& grid, Optimal
       const double speed = path_point(problem.arm, plan.path, piece, p.s).w * p.sdot;
       const double deficit = plan.profile_bound(profile, p.s) - speed;
       plan.max_profile_excess = std::max(plan.max_profile_excess, -deficit);
-      if (deficit > kProfileShortfallSpeed) {
-        if (!open) open = ProfileShortfall{p.s, p.s, tq, tq, 0, 0, 0.0};
-        open->s_to = p.s;
-        open->t_to = tq;
-        open->max_deficit = std::max(open->max_deficit, deficit);
-      }
-      if (open && (deficit <= kProfileShortfallSpeed || i == n)) {
-        open->knot_from = static_cast<int>(knot_interval(plan.knot_s, open->s_from)) + 1;
-        const auto last = std::lower_bound(plan.knot_s.begin(), plan.knot_s.end(), open->s_to);
-        open->knot_to = static_cast<int>(last - plan.knot_s.begin()) + 1;
-        plan.profile_shortfalls.push_back(*open);
-        open.reset();
-      }
+      shortfalls.add(p.s, tq, deficit, i == n, plan.knot_s, plan.profile_shortfalls);
     }
   }
 }
@@ -70,27 +60,21 @@ void report_jerk_profile(const Problem& problem, const jerk::Grid& grid, Optimal
 }  // namespace
 
 JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions& options,
-                                   OptimalDetails& plan, Result& result) {
+                                   jerk::JerkWorkspace& ws, OptimalDetails& plan, Result& result) {
   const ArmParams& arm = problem.arm;
-  // The profile bound as a function of s, through the jerk-free grid's arc length.
-  OptimalDetails base;
-  base.law.s = plan.law.s;
-  base.arc_length = plan.arc_length;
-  base.path_speed = plan.path_speed;
-  base.knot_arc_length = plan.knot_arc_length;
-  // The tip-speed cap bounds it too (alone where there is no profile; the planner
-  // has lowered a profile's breakpoints to it already).
+  // The tip-speed bound as a function of s: the profile through the jerk-free
+  // grid's arc length (plan's, replaced only after the solve), and the cap
+  // (alone where there is no profile; the planner has lowered a profile's
+  // breakpoints to it already).
   const std::function<double(double)> bound = [&](double s) {
     const double cap = problem.speed_limit.value_or(std::numeric_limits<double>::infinity());
-    return problem.profile ? std::min(base.profile_bound(*problem.profile, s), cap) : cap;
+    return problem.profile ? std::min(plan.profile_bound(*problem.profile, s), cap) : cap;
   };
-  jerk::JerkLimitedOptions jo;
-  jo.min_stages = options.min_stages;
-  jo.max_refinements = options.max_refinements;
-  jerk::Grid grid;
-  const jerk::JerkLimitedResult r =
+  const jerk::JerkLimitedResult& r =
       jerk::plan_jerk_limited(arm, plan.path, problem.limits, *problem.limits.jerk,
-                              problem.profile || problem.speed_limit ? &bound : nullptr, jo, grid);
+                              problem.profile || problem.speed_limit ? &bound : nullptr, options,
+                              jerk::JerkSolverSettings{}, ws);
+  const jerk::Grid& grid = ws.grid;
 
   const std::size_t n = grid.stages();
   JerkSolveReport report;
@@ -107,13 +91,9 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
   plan.limit_ratio = r.limit_ratio;
   plan.refinements = r.refinements;
 
-  // The time law: TimeLaw's sddot is the value at the start of each stage.
+  // The time law, exactly as solved.
   TimeLaw& law = plan.law;
-  law.s = r.law.s;
-  law.t = r.law.t;
-  law.sdot = r.law.sdot;
-  law.sddot.assign(r.law.sddot.begin(), r.law.sddot.end() - 1);
-  law.sdddot = r.law.sdddot;
+  law = r.law;
   result.duration = law.t.back();
 
   const std::size_t n_knots = plan.knot_s.size();
@@ -142,7 +122,7 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
   plan.waypoints.resize(n + 1);
   for (std::size_t k = 0; k <= n; ++k) {
     const jerk::Node& p = grid.nodes[k];
-    const double v = r.law.sdot[k], a = r.law.sddot[k];
+    const double v = law.sdot[k], a = k < n ? law.sddot[k] : 0.0;  // at rest at the end
     plan.waypoints[k] = {law.t[k], p.phi, p.d1 * v, p.d1 * a + p.d2 * (v * v)};
   }
 

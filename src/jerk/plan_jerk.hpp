@@ -7,6 +7,10 @@
 #include <twolink/problem.hpp>
 #include <twolink/result.hpp>
 
+namespace twolink::jerk {
+struct JerkWorkspace;
+}
+
 namespace twolink::detail {
 
 /// Maxima the solver's own continuous check found per stage, to be combined
@@ -20,12 +24,12 @@ struct JerkStageMaxima {
   bool round_stopped = false;
 };
 
-/// Replaces plan.law, knot_grid, arc lengths, waypoints, profile report and
-/// plan.jerk, and result.duration, knot_times, maxima and knot_speed_error, by
-/// the jerk-limited solution (problem.limits.jerk must be set). Throws
+/// With the workspace `ws` (kept by the Planner), replaces plan.law, knot_grid, arc lengths,
+/// waypoints, profile report and plan.jerk, and result.duration, knot_times, maxima and
+/// knot_speed_error, by the jerk-limited solution (problem.limits.jerk must be set). Throws
 /// InputError for a jerk limit too small to plan with, Infeasible when the
 /// solver returns no law at all.
 JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions& options,
-                                   OptimalDetails& plan, Result& result);
+                                   jerk::JerkWorkspace& ws, OptimalDetails& plan, Result& result);
 
 }  // namespace twolink::detail

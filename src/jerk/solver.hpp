@@ -16,11 +16,14 @@
 // iteration), with Ipopt (coinor-libipopt-dev) as the fallback where it fails.
 // The result is then checked on the continuous trajectory; stages that exceed a
 // limit between grid points are tightened and the NLP solved again (bounded).
+// The time law, the options, the tolerances and the stage checks are the optimal
+// method's (include/twolink/optimal.hpp, src/stage_check.hpp).
 #pragma once
 
 #include <twolink/arm.hpp>
 #include <twolink/jerk.hpp>
 #include <twolink/limits.hpp>
+#include <twolink/optimal.hpp>
 #include <twolink/spline.hpp>
 
 #include <array>
@@ -30,19 +33,15 @@
 
 namespace twolink::jerk {
 
-struct Grid;
+struct JerkWorkspace;
 
-struct JerkLimitedOptions {
-  /// Grid stages over the whole path, at least (each knot interval gets at
-  /// least one, so the grid grows linearly with the knots).
-  int min_stages = 250;
+/// The solver's own knobs; the grid size and the tightening rounds come from
+/// OptimalOptions (min_stages, max_refinements).
+struct JerkSolverSettings {
   /// The first and last stage are split geometrically (halving) this many
   /// times: near rest a stage of fixed length takes long, and the jerk phases
   /// there are short when the jerk limit is large.
   int end_grading = 8;
-  /// Rounds of "check the continuous result, tighten the stages that exceed a
-  /// limit between grid points by more than kJerkRefineThreshold, solve again".
-  int max_refinements = 4;
   /// Iteration limit per solve (the interior point stops at 150 and hands over to Ipopt).
   int max_iterations = 3000;
   /// Relative convergence tolerance (Ipopt's `tol`, the same scaled KKT error in
@@ -52,31 +51,6 @@ struct JerkLimitedOptions {
   /// Solve with the dedicated interior point (src/jerk/ipm.cpp) and use Ipopt
   /// only where it does not converge; false: Ipopt alone.
   bool interior_point = true;
-};
-
-/// Throws InputError unless min_stages >= 1, end_grading in [0, 30],
-/// max_refinements >= 0, max_iterations >= 1, tolerance in (0, 1e-3].
-void validate(const JerkLimitedOptions& options);
-
-/// A stage may exceed a limit between its grid points by this much (relative)
-/// before it is tightened: four times below the 0.1 % allowed.
-inline constexpr double kJerkRefineThreshold = 2.5e-4;
-/// Relative slack of JerkLimitedResult::limits_ok on the continuous maxima (0.1 %).
-inline constexpr double kJerkLimitTolerance = 1e-3;
-
-/// The time law: stages k = 0..n-1 on [t[k], t[k+1]], each with constant jerk of s.
-struct JerkTimeLaw {
-  std::vector<double> t, s, sdot, sddot;  // at stage boundaries (n+1 each) [s], [m], [m/s], [m/s^2]
-  std::vector<double> sdddot;             // per stage (n) [m/s^3]
-  struct State {
-    double s, sdot, sddot, sdddot;
-  };
-  /// The state at time t [s]: clamped to the end states (at rest) outside [0, duration].
-  /// At a stage boundary, sdddot is the one of the stage that starts there.
-  State at(double t) const;
-  /// Index of the stage holding t (clamped to [0, n-1]).
-  std::size_t stage_of(double t) const;
-  double duration() const;  // [s]
 };
 
 /// Solver outcome, never silent: limits_ok says whether the continuous result
@@ -92,7 +66,9 @@ enum class JerkSolverStatus {
 enum class JerkSolver { interior_point, ipopt };
 
 struct JerkLimitedResult {
-  JerkTimeLaw law;
+  /// Stages k = 0..n-1 on [t[k], t[k+1]], each with constant jerk of s; sddot
+  /// continuous (TimeLaw::sddot holds its value at each stage's start).
+  TimeLaw law;
   // Maxima over the continuous trajectory (every stage sampled, the largest
   // sample refined; one-sided values at stage boundaries and knots included).
   Vec2 max_velocity = Vec2::Zero();      // [rad/s]
@@ -101,7 +77,7 @@ struct JerkLimitedResult {
   Vec2 max_torque = Vec2::Zero();        // [N m] (always computed from the arm)
   double max_profile_ratio = 0.0;        // tip speed / bound, 0 without a bound
   double limit_ratio = 0.0;              // largest max / limit over every given limit
-  bool limits_ok = false;                // limit_ratio <= 1 + kJerkLimitTolerance
+  bool limits_ok = false;                // limit_ratio <= 1 + kOptimalLimitTolerance
   JerkSolverStatus status = JerkSolverStatus::not_converged;
   std::string
       solver_message;  // the last solve's status, in words ("interior point: ..." or "Ipopt: ...")
@@ -117,15 +93,19 @@ struct JerkLimitedResult {
 };
 
 /// Plans the time-optimal jerk-limited motion along `path` (phi_j(s), the knots
-/// of path[0] are stage boundaries). limits.velocity, limits.acceleration and
-/// jerk are required (finite, > 0); limits.torque is used when present;
-/// profile_bound_of_s, when not null, bounds the tip speed [m/s] at s.
-/// Throws InputError on invalid input (a jerk limit <= 0 or NaN names
-/// `limits.jerk`, the joint and the value), on limits that admit no motion, and
-/// when the motion would take longer than kMaxJerkDuration.
-JerkLimitedResult plan_jerk_limited(const ArmParams& arm, const std::array<CubicSpline, 2>& path,
-                                    const JointLimits& limits, const Vec2& jerk,
-                                    const std::function<double(double)>* profile_bound_of_s,
-                                    const JerkLimitedOptions& options, Grid& grid);
+/// of path[0] are stage boundaries) into ws.result (ws.grid its grid).
+/// limits.velocity, limits.acceleration and jerk are required (finite, > 0);
+/// limits.torque is used when present; profile_bound_of_s, when not null, bounds
+/// the tip speed [m/s] at s. options: min_stages and max_refinements. Throws
+/// InputError on invalid input (a jerk limit <= 0 or NaN names `limits.jerk`,
+/// the joint and the value), on limits that admit no motion, and when the motion
+/// would take longer than kMaxJerkDuration. Repeated calls on one problem size
+/// allocate nothing but Ipopt's (the fallback's) memory.
+const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
+                                           const std::array<CubicSpline, 2>& path,
+                                           const JointLimits& limits, const Vec2& jerk,
+                                           const std::function<double(double)>* profile_bound_of_s,
+                                           const OptimalOptions& options,
+                                           const JerkSolverSettings& settings, JerkWorkspace& ws);
 
 }  // namespace twolink::jerk

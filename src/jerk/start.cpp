@@ -3,7 +3,7 @@
 // holds everywhere on the path (bounded by the worst |phi_s|, |phi_ss|,
 // |phi_sss| of the grid), sampled at the grid points.
 #include "jerk/detail.hpp"
-#include "optimal/workspace.hpp"
+#include "outcomes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,7 +39,8 @@ Phases seven_segment(double distance, double V, double A, double J) {
 
 }  // namespace
 
-Iterate feasible_start(const Problem& problem, const Grid& grid, double& duration, bool torque) {
+void feasible_start(const Problem& problem, const Grid& grid, double& duration, bool torque,
+                    Iterate& it) {
   const std::size_t n = grid.stages();
   Vec2 d1 = Vec2::Zero(), d2 = Vec2::Zero(), d3 = Vec2::Zero();
   double cap = std::numeric_limits<double>::infinity();
@@ -94,13 +95,11 @@ Iterate feasible_start(const Problem& problem, const Grid& grid, double& duratio
     u[p + 1] = u[p] + v * h;
   }
   duration = t[7];
-  Iterate it;
   it.sdot.assign(n + 1, 0.0);
   it.sddot.assign(n + 1, 0.0);
   it.h.resize(n);
   it.v.resize(n);
-  std::vector<double> time(n + 1, 0.0);
-  time[n] = duration;
+  double time_before = 0.0;  // [s] of the grid point before
   const double s_end = s[7];
   for (std::size_t i = 1; i < n; ++i) {
     const double target = (grid.nodes[i].s - grid.nodes[0].s) / length * s_end;
@@ -118,15 +117,15 @@ Iterate feasible_start(const Problem& problem, const Grid& grid, double& duratio
       (at(mid, speed, acc) < target ? lo : hi) = mid;
     }
     at(0.5 * (lo + hi), speed, acc);
-    time[i] = t[p] + 0.5 * (lo + hi);
+    const double time = t[p] + 0.5 * (lo + hi);
+    it.h[i - 1] = std::max(time - time_before, 0.0);
+    time_before = time;
     it.sdot[i] = speed;
     it.sddot[i] = acc;
   }
-  for (std::size_t k = 0; k < n; ++k) {
-    it.h[k] = std::max(time[k + 1] - time[k], 0.0);
+  it.h[n - 1] = std::max(duration - time_before, 0.0);
+  for (std::size_t k = 0; k < n; ++k)
     it.v[k] = it.h[k] > 0.0 ? (it.sddot[k + 1] - it.sddot[k]) / it.h[k] : 0.0;
-  }
-  return it;
 }
 
 }  // namespace twolink::jerk

@@ -1,6 +1,7 @@
 // The geometric path of the time-optimal method: phi(s) through the knots, with
 // s the cumulative tip chord length and not-a-knot joint splines, the kinematics
 // and dynamics the constraints need at one s (PathPoint), and the grid of s.
+// Shared with the jerk-limited solve (src/jerk/), which plans along the same path.
 #pragma once
 
 #include <twolink/arm.hpp>

@@ -149,7 +149,8 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Planner
   std::optional<JerkStageMaxima> jerk_maxima;
   try {
     solve_optimal(problem, options, ws.optimal, result, details);
-    if (problem.limits.jerk) jerk_maxima = solve_jerk_limited(problem, options, details, result);
+    if (problem.limits.jerk)
+      jerk_maxima = solve_jerk_limited(problem, options, ws.jerk, details, result);
   } catch (const Infeasible& e) {
     nothing_planned(problem, options, {StatusCode::infeasible, e.message}, result);
     return;

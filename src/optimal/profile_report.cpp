@@ -1,5 +1,7 @@
 #include "optimal/time_law.hpp"
 
+#include "optimal/shortfalls.hpp"
+
 #include <twolink/speed_fit.hpp>
 
 #include <algorithm>
@@ -32,7 +34,7 @@ void report_profile(const StageConstraints& stages, const OptimalWorkspace& ws,
 
   // Shortfalls, from samples in path order: grid point i, middle of stage i,
   // grid point i+1, ...
-  std::optional<ProfileShortfall> open;
+  ShortfallTracker shortfalls;
   for (std::size_t q = 0; q <= 2 * n; ++q) {
     const std::size_t i = q / 2;
     const bool middle = q % 2 == 1;
@@ -42,20 +44,7 @@ void report_profile(const StageConstraints& stages, const OptimalWorkspace& ws,
     const double bound = std::sqrt((*profile)(middle ? stages.sigma_mid(i) : plan.arc_length[i]));
     // Constant sddot: the half stage takes its length over the mean speed.
     const double tq = middle ? law.t[i] + stages.step(i) / (law.sdot[i] + std::sqrt(xq)) : law.t[i];
-    const double deficit = bound - speed;
-    if (deficit > kProfileShortfallSpeed) {
-      if (!open) open = ProfileShortfall{sq, sq, tq, tq, 0, 0, 0.0};
-      open->s_to = sq;
-      open->t_to = tq;
-      open->max_deficit = std::max(open->max_deficit, deficit);
-    }
-    if (open && (deficit <= kProfileShortfallSpeed || q == 2 * n)) {
-      open->knot_from = static_cast<int>(knot_interval(plan.knot_s, open->s_from)) + 1;
-      const auto last = std::lower_bound(plan.knot_s.begin(), plan.knot_s.end(), open->s_to);
-      open->knot_to = static_cast<int>(last - plan.knot_s.begin()) + 1;
-      plan.profile_shortfalls.push_back(*open);
-      open.reset();
-    }
+    shortfalls.add(sq, tq, bound - speed, q == 2 * n, plan.knot_s, plan.profile_shortfalls);
   }
 }
 

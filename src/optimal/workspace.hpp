@@ -1,12 +1,13 @@
-// Internal state of the time-optimal method: the infeasible outcome, the
-// controllable sets, the per-stage checks, and the workspace a Planner keeps
-// between plans.
+// Internal state of the time-optimal method: the workspace a Planner keeps
+// between plans (the controllable sets, the per-stage checks, the grid).
 #pragma once
 
 #include <twolink/types.hpp>
 
 #include "optimal/lp.hpp"
 #include "optimal/path.hpp"
+#include "outcomes.hpp"
+#include "stage_check.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -15,30 +16,6 @@
 #include <vector>
 
 namespace twolink::detail {
-
-// Valid input whose limits admit no motion: the plan's status, not an InputError.
-struct Infeasible {
-  std::string message;
-};
-
-// A numerical solve that returned no usable law: StatusCode::not_converged,
-// nothing planned.
-struct NotConverged {
-  std::string message;
-};
-
-// One stage of the continuous result: maxima and their ratios to the limits.
-struct StageCheck {
-  Vec2 velocity = Vec2::Zero();      // max |phi'| [rad/s]
-  Vec2 acceleration = Vec2::Zero();  // max |phi''| [rad/s^2]
-  Vec2 torque = Vec2::Zero();        // max |tau| [N m]
-  double velocity_ratio = 0.0, acceleration_ratio = 0.0, torque_ratio = 0.0;
-  double profile_excess =
-      -std::numeric_limits<double>::infinity();  // [m/s] max (tip speed - profile bound)
-  double profile_ratio = 0.0;  // tip speed / profile bound where the excess is largest
-  // The joint limits only; the profile is judged by its absolute excess.
-  double worst() const { return std::max({velocity_ratio, acceleration_ratio, torque_ratio}); }
-};
 
 // The arrays of one plan, owned by the Planner: repeated planning (a control
 // loop, a benchmark) reuses their memory instead of faulting in fresh pages.
