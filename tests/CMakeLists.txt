@@ -39,7 +39,7 @@ target_link_libraries(test_optimal PRIVATE twolink_io)
 
 twolink_add_test(test_jerk)
 
-twolink_add_test(test_ipm)
+twolink_add_test(test_ipm support/counting_new.cpp)
 # The interior point is internal (src/jerk/ipm.hpp).
 target_include_directories(test_ipm PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
@@ -83,7 +83,7 @@ twolink_add_test(test_config)
 target_link_libraries(test_config PRIVATE twolink_io)
 
 # Allocation-free evaluation: a counting operator new replaced in this binary.
-twolink_add_test(test_realtime)
+twolink_add_test(test_realtime support/counting_new.cpp)
 target_link_libraries(test_realtime PRIVATE twolink_io)
 
 twolink_add_test(test_io_robust)

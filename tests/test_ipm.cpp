@@ -4,11 +4,15 @@
 // the bound push on iterates a few ulps from a bound (the step that put an iterate
 // on its bound, where the barrier terms divide by zero); convergence on a small
 // transcription whose optimum is known in closed form; and an infeasible one that
-// must end not_converged, naming the violation.
+// must end not_converged, naming the violation; and the workspace: a second
+// jerk-limited solve of one problem size allocates nothing.
 #include "jerk/detail.hpp"
 #include "jerk/ipm.hpp"
+#include "jerk/workspace.hpp"
+#include "support/counting_new.hpp"
 
 #include <twolink/arm.hpp>
+#include <twolink/paper_example.hpp>
 
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
@@ -258,6 +262,55 @@ TEST(IpmSolve, TwoStageLineIsInfeasibleAndNotConverged) {
   EXPECT_NE(out.message.find("locally infeasible"), std::string::npos) << out.message;
   EXPECT_NE(out.message.find("stay violated by"), std::string::npos) << out.message;
   for (double h : out.x.h) EXPECT_TRUE(std::isfinite(h));
+}
+
+// ---- the workspace --------------------------------------------------------------
+
+// Path H (a half circle of 61 knots, the paper's arm and limits) as the optimal
+// method builds it: knot angles, chord-length parameter, not-a-knot joint splines.
+struct PathH {
+  twolink::Problem problem;
+  std::vector<double> knot_s;
+  detail::JointPath path;
+  PathH() {
+    std::vector<Vec2> tips;
+    for (int k = 0; k <= 60; ++k) {
+      const double theta = 3.14159265358979323846 * k / 60.0;
+      tips.push_back({2.0 * std::cos(theta), 1.0 + std::sin(theta)});
+    }
+    problem = paper_problem(std::move(tips));
+    detail::build_path(problem.knots, inverse_kinematics(problem.arm, problem.knots, problem.elbow),
+                       knot_s, path);
+  }
+};
+
+// Each jerk pair once to size the workspace, then again counted: the plain solve
+// (0.5, 1) and ones with a tightening round, warm-started, (0.1, 0.2) and (2, 4).
+TEST(JerkWorkspace, SecondSolveOfOneProblemSizeAllocatesNothing) {
+  const PathH h;
+  JerkWorkspace ws;
+  const OptimalOptions options;
+  for (const Vec2& jerk : {Vec2(0.5, 1.0), Vec2(0.1, 0.2), Vec2(2.0, 4.0)}) {
+    SCOPED_TRACE("jerk " + std::to_string(jerk[0]));
+    const auto solve = [&]() -> const JerkLimitedResult& {
+      return plan_jerk_limited(h.problem.arm, h.path, h.problem.limits, jerk, nullptr, options,
+                               JerkSolverSettings{}, ws);
+    };
+    const JerkLimitedResult first = solve();
+    ASSERT_NE(first.status, JerkSolverStatus::not_converged) << first.solver_message;
+    const long count = test::allocations_of([&] { solve(); });
+    EXPECT_EQ(count, 0) << "allocations in the second solve";
+    // The same law both times (the workspace carries nothing over).
+    EXPECT_EQ(ws.result.law.t, first.law.t);
+    EXPECT_EQ(ws.result.iterations, first.iterations);
+  }
+  // The counter works: the first solve into a fresh workspace allocates.
+  JerkWorkspace fresh;
+  EXPECT_GT(test::allocations_of([&] {
+              plan_jerk_limited(h.problem.arm, h.path, h.problem.limits, Vec2(0.5, 1.0), nullptr,
+                                options, JerkSolverSettings{}, fresh);
+            }),
+            0);
 }
 
 }  // namespace

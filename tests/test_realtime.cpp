@@ -2,10 +2,12 @@
 // caller storage, inverse_dynamics for the feed-forward torque, forward_kinematics
 // and tip_velocity for the tip, for a paper and an optimal result, at any time
 // (inside the motion, at its breaks, before it and after it). A counting global
-// operator new / delete, replaced in this test binary only, proves it. Planning
+// operator new / delete (tests/support/counting_new.cpp) proves it. Planning
 // again with the same Planner allocates for the Result's vectors: the count is
 // printed, and must not grow from the second call to the third. Also the rule at
 // the ends: before 0 and after the duration, the end position at rest.
+#include "support/counting_new.hpp"
+
 #include <twolink/io/paper_example.hpp>
 
 #include <twolink/arm.hpp>
@@ -14,83 +16,16 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <vector>
-
-// --- The counting allocator ------------------------------------------------------
-
-// The replaced operator delete frees with std::free what the replaced operator new
-// took with std::malloc; g++ inlines both and takes the pair for a mismatch.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
-void* counted_alloc(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed))
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-
-void* counted_aligned_alloc(std::size_t size, std::align_val_t align) {
-  if (g_counting.load(std::memory_order_relaxed))
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto a = static_cast<std::size_t>(align);
-  const std::size_t rounded = (size + a - 1) / a * a;  // aligned_alloc wants a multiple
-  return std::aligned_alloc(a, rounded == 0 ? a : rounded);
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (void* p = counted_alloc(size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  if (void* p = counted_alloc(size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  return counted_alloc(size);
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  if (void* p = counted_aligned_alloc(size, align)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t align) {
-  if (void* p = counted_aligned_alloc(size, align)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace {
 
 using namespace twolink;
-
-/// Counts the allocations of `call()`.
-template <class Call>
-long allocations_of(Call&& call) {
-  g_allocations.store(0);
-  g_counting.store(true);
-  call();
-  g_counting.store(false);
-  return g_allocations.load();
-}
+using test::allocations_of;
 
 MethodOptions with_method(MethodOptions options, Method method) {
   options.method = method;
