@@ -3,7 +3,8 @@
 # TWOLINK_BUILD_BENCHMARKS (8 combinations, Release, each in its own folder under /tmp),
 # builds some of them, and fails if any configure or build fails or a build lacks the
 # programs its options promise (twolink, tests/test_arm, bench/twolink_bench) or has
-# ones they exclude.
+# ones they exclude. Also configures the library with TWOLINK_WITH_IPOPT=OFF and checks
+# that Ipopt is then absent from it.
 #
 #   tools/check_build_options.sh [--build LIST] [--jobs N] [--keep] [-- CMAKE_ARGS...]
 #
@@ -103,6 +104,24 @@ for c in "${combos[@]}"; do
   fi
   echo "ok   $line"
 done
+
+# TWOLINK_WITH_IPOPT=OFF (configure only, the library alone): the core library then
+# has no Ipopt source or link, and version.hpp says so (CI builds and tests it whole).
+dir=$top/without-fallback
+if ! cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DTWOLINK_BUILD_APP=OFF \
+     -DTWOLINK_BUILD_TESTS=OFF -DTWOLINK_BUILD_BENCHMARKS=OFF -DTWOLINK_BUILD_EXAMPLES=OFF \
+     -DTWOLINK_WITH_IPOPT=OFF "${extra[@]}" > "$dir.configure.log" 2>&1; then
+  echo "FAIL configure no-ipopt: -DTWOLINK_WITH_IPOPT=OFF"
+  tail -20 "$dir.configure.log"
+  failures+=("configure no-ipopt")
+elif ! grep -q 'kWithIpopt = false' "$dir/include/twolink/version.hpp" ||
+     grep -q 'TWOLINK_WITH_IPOPT\|coin-or\|jerk/nlp\.cpp' "$dir/CMakeFiles/twolink.dir/build.make" \
+       "$dir/CMakeFiles/twolink.dir/flags.make"; then
+  echo "FAIL no-ipopt: the core library still has Ipopt (version.hpp or its build rules)"
+  failures+=("no-ipopt")
+else
+  echo "ok   no-ipopt     TWOLINK_WITH_IPOPT=OFF: no Ipopt in the core library"
+fi
 
 [ "$keep" -eq 0 ] || echo "build folders: $top"
 if [ ${#failures[@]} -gt 0 ]; then
