@@ -156,6 +156,16 @@ void bind_result_pieces(py::module_& m) {
       .def_readonly("knot_from", &ProfileShortfall::knot_from, "1-based knot before the stretch")
       .def_readonly("knot_to", &ProfileShortfall::knot_to, "1-based knot after the stretch")
       .def_readonly("max_deficit", &ProfileShortfall::max_deficit, "[m/s]");
+  py::class_<JerkSolveReport>(m, "JerkSolveReport", "How the jerk-limited solve went.")
+      .def_readonly("jerk_free_duration", &JerkSolveReport::jerk_free_duration, "[s]")
+      .def_readonly("stages", &JerkSolveReport::stages, "Stages of the jerk-limited grid")
+      .def_readonly("solver", &JerkSolveReport::solver, "'interior_point' or 'ipopt': the law's")
+      .def_readonly("iterations", &JerkSolveReport::iterations, "Of the solver of the law")
+      .def_readonly("interior_point_iterations", &JerkSolveReport::interior_point_iterations)
+      .def_readonly("ipopt_iterations", &JerkSolveReport::ipopt_iterations)
+      .def_readonly("solve_time_s", &JerkSolveReport::solve_time_s, "[s] wall time of the solves")
+      .def_readonly("converged", &JerkSolveReport::converged)
+      .def_readonly("solver_message", &JerkSolveReport::solver_message);
   py::class_<OptimalDetails>(m, "OptimalDetails", "What the optimal method computed.")
       .def_readonly("options", &OptimalDetails::options, "The OptimalOptions used")
       .def_property_readonly(
@@ -174,7 +184,8 @@ void bind_result_pieces(py::module_& m) {
       .def_readonly("refinements", &OptimalDetails::refinements, "Tightening rounds used")
       .def_readonly("max_profile_excess", &OptimalDetails::max_profile_excess, "[m/s]")
       .def_readonly("profile_shortfalls", &OptimalDetails::profile_shortfalls,
-                    "List of ProfileShortfall (with a profile)");
+                    "List of ProfileShortfall (with a profile)")
+      .def_readonly("jerk", &OptimalDetails::jerk, "JerkSolveReport, or None without limits.jerk");
 }
 
 }  // namespace twolink::python

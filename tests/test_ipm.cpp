@@ -4,8 +4,8 @@
 // the bound push on iterates a few ulps from a bound (the step that put an iterate
 // on its bound, where the barrier terms divide by zero); convergence on a small
 // transcription whose optimum is known in closed form; and an infeasible one that
-// must end not_converged, naming the violation; and the workspace: a second
-// jerk-limited solve of one problem size allocates nothing.
+// must end not_converged, naming the violation (infeasibility detected); and the workspace: a
+// second jerk-limited solve of one problem size allocates nothing.
 #include "jerk/detail.hpp"
 #include "jerk/ipm.hpp"
 #include "jerk/workspace.hpp"
@@ -259,7 +259,7 @@ TEST(IpmSolve, TwoStageLineIsInfeasibleAndNotConverged) {
   solve_ipm(line.problem, line.grid, Tightening(2), start, start_duration, JerkSolverSettings{},
             nullptr, ipm, out);
   EXPECT_EQ(out.status, JerkSolverStatus::not_converged);
-  EXPECT_NE(out.message.find("locally infeasible"), std::string::npos) << out.message;
+  EXPECT_NE(out.message.find("no feasible point found"), std::string::npos) << out.message;
   EXPECT_NE(out.message.find("stay violated by"), std::string::npos) << out.message;
   for (double h : out.x.h) EXPECT_TRUE(std::isfinite(h));
 }

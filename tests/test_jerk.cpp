@@ -13,6 +13,7 @@
 #include <twolink/jerk.hpp>
 #include <twolink/paper_example.hpp>
 #include <twolink/planner.hpp>
+#include <twolink/version.hpp>
 
 #include <gtest/gtest.h>
 
@@ -198,6 +199,9 @@ TEST(Jerk, DurationFallsWithTheJerkLimitTowardsTheJerkFreeOne) {
   double last = std::numeric_limits<double>::infinity(), jerk_free = 0.0;
   for (double f : {0.1, 0.5, 2.0, 20.0}) {
     const Result& r = path_h_plan(Vec2(f, 2.0 * f));
+    if (!kWithIpopt && r.status.code == StatusCode::not_converged)
+      GTEST_SKIP() << "jerk factor " << f
+                   << " needs the Ipopt fallback, not built in: " << r.status.message;
     EXPECT_LT(r.duration, last) << "jerk factor " << f;
     last = r.duration;
     jerk_free = r.optimal()->jerk->jerk_free_duration;
@@ -256,6 +260,8 @@ TEST(Jerk, TorqueLimitsAndProfileHold) {
   // Torque limits 3 % below what the motion without them needs (they bind),
   // but above what holding the arm still anywhere on the path needs.
   const Result free = plan_jerk(problem, jerk, kCoarseStages);
+  if (!kWithIpopt && free.status.code == StatusCode::not_converged)
+    GTEST_SKIP() << "the profile needs the Ipopt fallback, not built in: " << free.status.message;
   ASSERT_TRUE(free.limits_ok()) << free.status.message;
   Vec2 gravity = Vec2::Zero();
   for (const Vec2& phi : free.knot_angles)

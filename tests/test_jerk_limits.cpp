@@ -58,8 +58,8 @@ void expect_planned(const Result& r) {
 // The largest ratio over the joints of `peak` to `limit`: within the slack, and binding.
 void expect_binds(const char* kind, const Vec2& peak, const Vec2& limit) {
   const double ratio = std::max(peak[0] / limit[0], peak[1] / limit[1]);
-  std::printf("%-13s peak / limit %.6f (joint peaks %g, %g; limits %g, %g)\n", kind, ratio,
-              peak[0], peak[1], limit[0], limit[1]);
+  std::printf("%-13s peak / limit %.6f (joint peaks %g, %g; limits %g, %g)\n", kind, ratio, peak[0],
+              peak[1], limit[0], limit[1]);
   EXPECT_LE(peak[0], limit[0] * (1.0 + kLimitSlack)) << kind << " joint 1";
   EXPECT_LE(peak[1], limit[1] * (1.0 + kLimitSlack)) << kind << " joint 2";
   EXPECT_GE(ratio, kBinds) << kind << " does not bind";
@@ -150,7 +150,8 @@ TEST(JerkLimits, SpeedLimitBinds) {
   const Result r = plan_optimal(p);
   expect_planned(r);
   double peak = 0.0;
-  for (const double t : test::times_at_rate(r.duration, kRate)) peak = std::max(peak, r.tip_speed(t));
+  for (const double t : test::times_at_rate(r.duration, kRate))
+    peak = std::max(peak, r.tip_speed(t));
   expect_binds("speed_limit", Vec2::Constant(peak), Vec2::Constant(*p.speed_limit));
   EXPECT_TRUE(r.limits_ok()) << r.status.message;
 }

@@ -6,6 +6,7 @@
 #include <twolink/io/config.hpp>
 #include <twolink/paper_example.hpp>
 #include <twolink/planner.hpp>
+#include <twolink/version.hpp>
 
 #include <gtest/gtest.h>
 
@@ -146,7 +147,9 @@ TEST(Regression, UnconvergedJerkSolveWhoseStagesDoNotJoinReturnsNoMotion) {
     EXPECT_EQ(test::check_plan(result), "") << status.message;
   } else {
     EXPECT_EQ(status.code, StatusCode::not_converged);
-    EXPECT_NE(status.message.find("stages do not join"), std::string::npos) << status.message;
+    // Without Ipopt the interior point's failure ends the solve (its iterate is never a law).
+    const char* why = kWithIpopt ? "stages do not join" : "the Ipopt fallback is not built in";
+    EXPECT_NE(status.message.find(why), std::string::npos) << status.message;
     EXPECT_NE(status.message.find("no motion returned"), std::string::npos) << status.message;
   }
 }

@@ -175,6 +175,17 @@ def test_plan_problem_and_options():
     assert r.status.code == twolink.StatusCode.ok
 
 
+def test_jerk_solve_report():
+    o = twolink.plan(twolink.paper_example(61).problem, twolink.Method.optimal)
+    assert o.optimal.jerk is None
+    path_h = pathlib.Path(__file__).resolve().parents[2] / "docs" / "jerk-h61" / "path-h-jerk.yaml"
+    j = twolink.plan(twolink.load_config(path_h)).optimal.jerk
+    assert j.solver in ("interior_point", "ipopt") and j.converged
+    assert j.iterations == (j.interior_point_iterations if j.solver == "interior_point"
+                            else j.ipopt_iterations) > 0
+    assert j.solve_time_s > 0.0 and j.stages > 0
+
+
 def test_result_vocabulary():
     r = twolink.plan(twolink.paper_example(61))
     assert r.knot_times.shape == (61,) and r.knot_angles.shape == (61, 2)

@@ -233,6 +233,17 @@ class ProfileShortfall:
     knot_to: int
     max_deficit: float
 
+class JerkSolveReport:
+    jerk_free_duration: float
+    stages: int
+    solver: str
+    iterations: int
+    interior_point_iterations: int
+    ipopt_iterations: int
+    solve_time_s: float
+    converged: bool
+    solver_message: str
+
 class OptimalDetails:
     options: OptimalOptions
     knot_s: Array
@@ -244,6 +255,7 @@ class OptimalDetails:
     refinements: int
     max_profile_excess: float
     profile_shortfalls: List[ProfileShortfall]
+    jerk: Optional[JerkSolveReport]
 
 class Result:
     method: Method

@@ -55,9 +55,9 @@ Node make_node(const Problem& problem, std::size_t piece, double s);
 
 /// Every knot interval split evenly into stages no longer than length / min_stages,
 /// the first and last stage further split geometrically (end_grading times) into
-/// `grid`; `scratch` holds the (piece, s) pairs.
+/// `grid`; `points` holds the (piece, s) pairs of the even grid.
 void make_grid(const Problem& problem, int min_stages, int end_grading,
-               std::vector<std::pair<std::size_t, double>>& scratch, Grid& grid);
+               std::vector<std::pair<std::size_t, double>>& points, Grid& grid);
 
 /// A jerk-free speed bound: forward and backward passes of constant sddot per
 /// stage under the acceleration and torque limits, below every node's cap.
@@ -67,7 +67,7 @@ struct JerkFreeBound {
   std::vector<double> sdot;
   double duration = 0.0;
 };
-void jerk_free_bound(const Problem& problem, const Grid& grid, JerkFreeBound& bound);
+void jerk_free_bound(const Problem& problem, const Grid& grid, JerkFreeBound& b);
 
 /// Per-stage and per-node tightening factors (1: the limit itself) and caps.
 struct Tightening {
@@ -90,12 +90,12 @@ struct Iterate {
   std::vector<double> h, v;         // per stage: duration [s], jerk of s [m/s^3]
 };
 
-/// A feasible start into `start`: a 7-segment profile of s under limits on sdot,
+/// A feasible start into `it`: a 7-segment profile of s under limits on sdot,
 /// sddot and s''' that keep every joint limit on the whole path; its duration
 /// [s]. With `torque` false the torque limits are left out (where gravity alone
 /// exceeds them somewhere, no such profile keeps them: the NLP starts infeasible).
 void feasible_start(const Problem& problem, const Grid& grid, double& duration, bool torque,
-                    Iterate& start);
+                    Iterate& it);
 
 /// The solver's multipliers in its scaled units (bounds below and above, then
 /// constraints), to warm-start the next solve on the same grid.
@@ -158,10 +158,10 @@ void solve_ipm(const Problem& problem, const Grid& grid, const Tightening& tight
                const IpmDuals* warm, ipm::Ipm& ipm, NlpOutcome& out);
 
 /// The continuous maxima of every stage of `law` (stages = grid stages) into
-/// `checks`: velocity, acceleration, jerk and torque with their ratios, and the
+/// `out`: velocity, acceleration, jerk and torque with their ratios, and the
 /// tip speed over its bound as profile_ratio.
 void check_law(const Problem& problem, const Grid& grid, const TimeLaw& law,
-               std::vector<detail::StageCheck>& checks);
+               std::vector<detail::StageCheck>& out);
 
 /// The largest ratio of a stage check to its limits, the tip-speed bound included.
 inline double worst(const detail::StageCheck& c) { return std::max(c.worst(), c.profile_ratio); }

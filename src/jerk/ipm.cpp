@@ -46,7 +46,7 @@ constexpr double kZeroPivot = 1e-14;
 constexpr int kRefineSteps = 3;
 constexpr double kRefineResidual = 1e-12;
 // A solve that stops with its constraints violated by more than this many times
-// its tolerance has not found a feasible point: reported as locally infeasible.
+// its tolerance has found no feasible point (it may be locally infeasible): said so.
 constexpr double kInfeasibleFactor = 100.0;
 // Halvings of a step that rounding would put on a bound: 2^-64 of a step is
 // below the last bit of any gap it could close.
@@ -279,11 +279,11 @@ void Ipm::write_outcome(NlpOutcome& out) const {
   out.message.assign("interior point: ").append(describe(failure_));
   if (failure_ != Failure::none && failure_ != Failure::invalid_number &&
       primal_violation() > kInfeasibleFactor * tolerance_)
-    out.message.append("; the constraints stay violated by ")
+    out.message.append("; no feasible point found (the constraints stay violated by ")
         .append(detail::num(primal_violation()))
-        .append(" (scaled; tolerance ")
+        .append(", scaled; tolerance ")
         .append(detail::num(tolerance_))
-        .append("): locally infeasible");
+        .append(")");
   out.x.sdot.resize(n_ + 1);
   out.x.sddot.resize(n_ + 1);
   out.x.h.resize(n_);
