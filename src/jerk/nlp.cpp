@@ -325,7 +325,7 @@ std::string describe(Ipopt::SolverReturn s) {
 }  // namespace
 
 void solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
-               const Iterate& start, double time_scale, const JerkSolverSettings& options,
+               const Iterate& start, double time_scale, const JerkSolverSettings& settings,
                const Multipliers* warm, NlpOutcome& out) {
   Ipopt::SmartPtr<Transcription> nlp =
       new Transcription(problem, grid, tightening, start, time_scale, warm);
@@ -339,8 +339,8 @@ void solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tight
     out.message = "Ipopt: initialisation failed";
     return;
   }
-  app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
+  app->Options()->SetNumericValue("tol", settings.tolerance);
+  app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
   // Monotone barrier: about half the iterations of the adaptive one here (measured).
   app->Options()->SetStringValue("mu_strategy", "monotone");
   // AMD ordering: the fastest of MUMPS's orderings on this banded KKT system (measured).
