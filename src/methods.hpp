@@ -9,6 +9,7 @@
 #include <twolink/result.hpp>
 #include <twolink/trajectory.hpp>
 
+#include "jerk/workspace.hpp"
 #include "optimal/workspace.hpp"
 
 namespace twolink::detail {
@@ -19,6 +20,7 @@ struct PaperWorkspace : MethodWorkspace {
 
 struct OptimalMethodWorkspace : MethodWorkspace {
   OptimalWorkspace optimal;
+  jerk::JerkWorkspace jerk;  // the jerk-limited solve of the optimal method
 };
 
 /// The paper's method. Throws InputError on invalid input.

@@ -39,6 +39,12 @@ target_link_libraries(test_optimal PRIVATE twolink_io)
 
 twolink_add_test(test_jerk)
 
+twolink_add_test(test_jerk_limits)
+
+twolink_add_test(test_ipm support/counting_new.cpp)
+# The interior point is internal (src/jerk/ipm.hpp).
+target_include_directories(test_ipm PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 twolink_add_test(test_dynamics)
 # orocos_kdl (Debian) exports no imported target: its variables instead.
 target_include_directories(test_dynamics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
@@ -113,7 +119,7 @@ twolink_add_test(test_config)
 target_link_libraries(test_config PRIVATE twolink_io)
 
 # Allocation-free evaluation: a counting operator new replaced in this binary.
-twolink_add_test(test_realtime)
+twolink_add_test(test_realtime support/counting_new.cpp)
 target_link_libraries(test_realtime PRIVATE twolink_io)
 
 twolink_add_test(test_io_robust)

@@ -14,6 +14,7 @@
 #include <twolink/optimal.hpp>
 #include <twolink/paper_arm.hpp>
 #include <twolink/planner.hpp>
+#include <twolink/version.hpp>
 
 #include <gtest/gtest.h>
 
@@ -201,6 +202,9 @@ TEST(Jerk, DurationFallsWithTheJerkLimitTowardsTheJerkFreeOne) {
   double last = std::numeric_limits<double>::infinity(), jerk_free = 0.0;
   for (double f : {0.1, 0.5, 2.0, 20.0}) {
     const Result& r = path_h_plan(Vec2(f, 2.0 * f));
+    if (!kWithIpopt && r.status.code == StatusCode::not_converged)
+      GTEST_SKIP() << "jerk factor " << f
+                   << " needs the Ipopt fallback, not built in: " << r.status.message;
     EXPECT_LT(r.duration, last) << "jerk factor " << f;
     last = r.duration;
     jerk_free = r.details_as<OptimalDetails>()->jerk->jerk_free_duration;
@@ -259,6 +263,8 @@ TEST(Jerk, TorqueLimitsAndProfileHold) {
   // Torque limits 3 % below what the motion without them needs (they bind),
   // but above what holding the arm still anywhere on the path needs.
   const Result free = plan_jerk(problem, jerk, kCoarseStages);
+  if (!kWithIpopt && free.status.code == StatusCode::not_converged)
+    GTEST_SKIP() << "the profile needs the Ipopt fallback, not built in: " << free.status.message;
   ASSERT_TRUE(free.checks.all_hold()) << free.status.message;
   Vec2 gravity = Vec2::Zero();
   for (const Vec2& phi : free.knot_angles)

@@ -334,9 +334,9 @@ std::string describe(Ipopt::SolverReturn s) {
 
 }  // namespace
 
-NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
-                     const Iterate& start, double time_scale, const JerkLimitedOptions& options,
-                     const Multipliers* warm) {
+void solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tightening,
+               const Iterate& start, double time_scale, const JerkSolverSettings& settings,
+               const Multipliers* warm, NlpOutcome& out) {
   // Debian's Ipopt solves with sequential MUMPS, whose state is global: two solves
   // on two threads (plan_many) aborted the process ("MPI_ABORT called"). One at a
   // time; the interior point of ipm.cpp, the usual solver, runs in parallel.
@@ -348,13 +348,14 @@ NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening&
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   std::istringstream no_options_file("");
-  NlpOutcome out;
+  out.reset();
+  out.solver = JerkSolver::ipopt;
   if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
     out.message = "Ipopt: initialisation failed";
-    return out;
+    return;
   }
-  app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
+  app->Options()->SetNumericValue("tol", settings.tolerance);
+  app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
   // Monotone barrier: about half the iterations of the adaptive one here (measured).
   app->Options()->SetStringValue("mu_strategy", "monotone");
   // AMD ordering: the fastest of MUMPS's orderings on this banded KKT system (measured).
@@ -378,7 +379,6 @@ NlpOutcome solve_nlp(const Problem& problem, const Grid& grid, const Tightening&
   out.status = nlp->status == Ipopt::SUCCESS                    ? JerkSolverStatus::converged
                : nlp->status == Ipopt::STOP_AT_ACCEPTABLE_POINT ? JerkSolverStatus::acceptable
                                                                 : JerkSolverStatus::not_converged;
-  return out;
 }
 
 }  // namespace twolink::jerk

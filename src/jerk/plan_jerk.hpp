@@ -8,6 +8,9 @@
 #include <twolink/result.hpp>
 
 #include "optimal/solution.hpp"
+namespace twolink::jerk {
+struct JerkWorkspace;
+}
 
 namespace twolink::detail {
 
@@ -16,14 +19,18 @@ namespace twolink::detail {
 struct JerkStageMaxima {
   Vec2 jerk = Vec2::Zero();    // [rad/s^3]
   Vec2 torque = Vec2::Zero();  // [N m]
+  // A tightening round failed and the law is the one of the round before: where
+  // that law exceeds a limit, the solve made no progress (not_converged), it is
+  // not a plan over its limits.
+  bool round_stopped = false;
 };
 
-/// Replaces plan.law, knot_grid, arc lengths, waypoints, profile report and
-/// plan.jerk, and result.duration, knot_times, maxima and knot_speed_error, by
-/// the jerk-limited solution (problem.limits.jerk must be set). Throws
+/// With the workspace `ws` (kept by the Planner), replaces plan.law, knot_grid, arc lengths,
+/// waypoints, profile report and plan.jerk, and result.duration, knot_times, maxima and
+/// knot_speed_error, by the jerk-limited solution (problem.limits.jerk must be set). Throws
 /// InputError for a jerk limit too small to plan with, Infeasible when the
 /// solver returns no law at all.
 JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions& options,
-                                   OptimalSolution& plan, Result& result);
+                                   jerk::JerkWorkspace& ws, OptimalSolution& plan, Result& result);
 
 }  // namespace twolink::detail

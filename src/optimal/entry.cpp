@@ -36,7 +36,8 @@ std::vector<std::string> report_lines(const Result& r, const OptimalDetails& d) 
     lines.push_back("  tf " + fixed(r.duration) + " s (time-optimal jerk-limited; " +
                     fixed(d.jerk->jerk_free_duration) + " s without jerk limits; " +
                     std::to_string(d.jerk->stages) + " stages, " +
-                    std::to_string(d.jerk->iterations) + " solver iterations)");
+                    std::to_string(d.jerk->iterations) + " solver iterations; " +
+                    d.jerk->solver + ", " + fixed(d.jerk->solve_time_s, 3) + " s)");
   else
     lines.push_back("  tf " + fixed(r.duration) + " s (time-optimal along the fixed path)");
   if (r.knot_speed_error) {
@@ -66,10 +67,15 @@ MethodReport report(const Result& r, double) {
                  {"refinements", d->refinements},
                  {"path_parameter", "tip chord length [m]"}};
   if (d->jerk)
-    optimal.emplace_back("jerk", Object{{"jerk_free_tf", d->jerk->jerk_free_duration},
-                                        {"iterations", d->jerk->iterations},
-                                        {"converged", d->jerk->converged},
-                                        {"solver_message", d->jerk->solver_message}});
+    optimal.emplace_back("jerk",
+                         Object{{"jerk_free_tf", d->jerk->jerk_free_duration},
+                                {"iterations", d->jerk->iterations},
+                                {"solver", d->jerk->solver},
+                                {"interior_point_iterations", d->jerk->interior_point_iterations},
+                                {"ipopt_iterations", d->jerk->ipopt_iterations},
+                                {"solve_time_s", d->jerk->solve_time_s},
+                                {"converged", d->jerk->converged},
+                                {"solver_message", d->jerk->solver_message}});
   out.summary.emplace_back("optimal", std::move(optimal));
   out.final = {{"limit_ratio", d->limit_ratio}};
   if (r.problem.profile) {

@@ -136,7 +136,8 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
   std::optional<JerkStageMaxima> jerk_maxima;
   try {
     solve_optimal(problem, options, ws.optimal, result, solution);
-    if (problem.limits.jerk) jerk_maxima = solve_jerk_limited(problem, options, solution, result);
+    if (problem.limits.jerk)
+      jerk_maxima = solve_jerk_limited(problem, options, ws.jerk, solution, result);
   } catch (const Infeasible& e) {
     nothing_planned(problem, options, {StatusCode::infeasible, e.message}, result);
     return;
@@ -155,8 +156,10 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
       result.maxima.torque = result.max_torque().cwiseMax(jerk_maxima->torque);
   }
   finish_limit_checks(result, kOptimalLimitTolerance);
-  if (jerk && !jerk->converged) {
+  const bool stuck = jerk_maxima && jerk_maxima->round_stopped && !result.checks.all_hold();
+  if (jerk && (!jerk->converged || stuck)) {
     std::string message = "jerk-limited solve not converged: " + jerk->solver_message;
+    if (stuck) message += ", and that law exceeds a limit";
     if (!result.status.ok()) message += "; " + result.status.message;
     result.status = {StatusCode::not_converged, std::move(message)};
   }
