@@ -57,15 +57,28 @@ install(FILES ${_twolink_py_outputs} DESTINATION ${TWOLINK_PYTHON_INSTALL_DIR}/t
 
 # When `python3` on PATH is another interpreter of the same minor version (a pyenv
 # shim, say), a .pth file in its site-packages points it at the installed package.
-option(TWOLINK_PYTHON_PTH "On install, add a .pth file for the python3 on PATH when it is another interpreter" ON)
+# That file lies outside the prefix, so it is written only for an install into the
+# configured prefix (`cmake --install build`, no --prefix, no DESTDIR): an install
+# into another prefix (a temporary one, a staging folder) touches nothing outside it,
+# unless TWOLINK_PYTHON_PTH_ANY_PREFIX asks for the .pth anyway.
+option(TWOLINK_PYTHON_PTH "On install into the configured prefix, add a .pth file for the python3 on PATH when it is another interpreter" ON)
+option(TWOLINK_PYTHON_PTH_ANY_PREFIX "Write that .pth file for an install into any prefix too" OFF)
 if(TWOLINK_PYTHON_PTH)
   install(CODE "
     set(_dir \"${TWOLINK_PYTHON_INSTALL_DIR}\")
     if(NOT IS_ABSOLUTE \"\${_dir}\")
       set(_dir \"\${CMAKE_INSTALL_PREFIX}/\${_dir}\")
     endif()
+    get_filename_component(_prefix_now \"\${CMAKE_INSTALL_PREFIX}\" REALPATH)
+    get_filename_component(_prefix_configured \"${CMAKE_INSTALL_PREFIX}\" REALPATH)
+    set(_pth_wanted ${TWOLINK_PYTHON_PTH_ANY_PREFIX})
+    if(_prefix_now STREQUAL _prefix_configured)
+      set(_pth_wanted ON)
+    endif()
     find_program(_path_python python3 NO_CACHE)
-    if(_path_python AND \"\$ENV{DESTDIR}\" STREQUAL \"\")
+    if(NOT _pth_wanted)
+      message(STATUS \"Not writing twolink.pth for python3 on PATH: \${CMAKE_INSTALL_PREFIX} is not the configured prefix ${CMAKE_INSTALL_PREFIX} (add its dist-packages to PYTHONPATH, or configure with -DTWOLINK_PYTHON_PTH_ANY_PREFIX=ON)\")
+    elseif(_path_python AND \"\$ENV{DESTDIR}\" STREQUAL \"\")
       execute_process(COMMAND \"\${_path_python}\" -c
         \"import site, sys; print(sys.version_info[0], sys.version_info[1], site.getsitepackages()[0], sys.executable, sep=';')\"
         OUTPUT_VARIABLE _info OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _rc ERROR_QUIET)
@@ -99,4 +112,13 @@ if(TWOLINK_BUILD_TESTS)
   set_tests_properties(python_tests PROPERTIES
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};TWOLINK_CLI=${_twolink_cli};TWOLINK_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 600)
+endif()
+
+if(TWOLINK_BUILD_TESTS AND TWOLINK_PYTHON_PTH AND NOT TWOLINK_PYTHON_PTH_ANY_PREFIX)
+  # An install into a temporary prefix writes nothing outside it (no .pth elsewhere).
+  add_test(NAME install_touches_only_its_prefix
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/install_prefix.sh ${PROJECT_BINARY_DIR}
+                   ${Python_VERSION_MAJOR} ${Python_VERSION_MINOR})
+  # It installs the whole build: it must not run beside a test that builds or installs.
+  set_tests_properties(install_touches_only_its_prefix PROPERTIES RUN_SERIAL ON TIMEOUT 300)
 endif()
