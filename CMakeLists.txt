@@ -155,8 +155,10 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
   add_library(twolink_io STATIC
     io/config.cpp
     io/config_path.cpp
+    io/config_ros.cpp
     io/plan_writer.cpp
     io/joint_trajectory.cpp
+    io/ros_yaml.cpp
     io/atomic_dir.cpp
     io/csv.cpp
     io/paper_example.cpp
@@ -178,7 +180,7 @@ endif()
 
 if(TWOLINK_BUILD_APP)
   find_package(CLI11 REQUIRED)
-  add_executable(twolink_cli app/main.cpp app/report.cpp)
+  add_executable(twolink_cli app/main.cpp app/report.cpp app/report_arm.cpp)
   set_target_properties(twolink_cli PROPERTIES OUTPUT_NAME twolink)
   target_link_libraries(twolink_cli PRIVATE twolink_io CLI11::CLI11 fmt::fmt)
   twolink_warnings(twolink_cli)

@@ -1,5 +1,5 @@
 // The `twolink` command-line tool: subcommands only, no maths.
-//   twolink plan CONFIG.yaml -o DIR    plan and write the plan folder
+//   twolink plan CONFIG.yaml -o DIR    plan and write the plan folder (--ros, --ros-goal)
 //   twolink paper [-o DIR]             the paper's example, N = 61 and 121
 // Exit codes: 0 success, 2 invalid input, 3 a plan that exceeds a limit (written),
 // 4 limits that admit no motion (nothing written), 1 anything else.
@@ -13,6 +13,7 @@
 #include <twolink/io/plan_folder.hpp>
 #include <twolink/io/plan_writer.hpp>
 #include "report.hpp"
+#include "report_arm.hpp"
 
 #include <twolink/twolink.hpp>
 
@@ -58,6 +59,7 @@ struct PlanCommand {
   bool json = false;                   // summary.json to standard output, no folder
   std::vector<std::string> overrides;  // --set KEY=VALUE
   bool ros = false;                    // also joint_trajectory.yaml
+  bool ros_goal = false;               // also follow_joint_trajectory_goal.yaml
 };
 
 // The flags are checked here, not by CLI11, so their messages read like the
@@ -95,22 +97,25 @@ int run_plan(const PlanCommand& cmd) {
     return exit_code(result.status);
   }
   const auto samples = sample(result, config.output.rate);
+  const io::RosOutput ros = config.ros_output();
   if (cmd.json) {  // the summary alone, for sweeps and scripts
-    std::fputs(io::summary_json(result, samples, config.output.rate).c_str(), stdout);
+    const io::SelectedPoints points = io::select_points(result, ros.bound);
+    std::fputs(io::summary_json(result, samples, config.output.rate, &points, ros.joints).c_str(),
+               stdout);
     if (!cmd.output.empty())
       io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
-        io::write_plan_files(dir, result, samples, config.output.rate);
+        io::write_plan_files(dir, result, samples, config.output.rate, ros);
+        io::write_ros_files(dir, result, ros, cmd.ros, cmd.ros_goal);
       });
     if (!result.status.ok())
       std::fprintf(stderr, "warning: %s: %s\n", std::string(result.status.name()).c_str(),
                    result.status.message.c_str());
     return exit_code(result.status);
   }
+  io::SelectedPoints points;
   io::write_directory_atomically(cmd.output, [&](const std::filesystem::path& dir) {
-    io::write_plan_files(dir, result, samples, config.output.rate);
-    if (cmd.ros)
-      io::write_text(dir / io::plan_folder::kJointTrajectory.name,
-                     io::joint_trajectory_yaml(result, config.joints));
+    points = io::write_plan_files(dir, result, samples, config.output.rate, ros);
+    io::write_ros_files(dir, result, ros, cmd.ros, cmd.ros_goal);
     if (cmd.plot) io::plot_plan_folder(dir);
   });
   if (!cmd.quiet) {
@@ -119,6 +124,8 @@ int run_plan(const PlanCommand& cmd) {
     for (const auto& f : io::plan_folder::files_of(result.method))
       files += (files.empty() ? "" : ",") + std::string(f.name);
     if (cmd.ros) files += "," + std::string(io::plan_folder::kJointTrajectory.name);
+    if (cmd.ros_goal) files += "," + std::string(io::plan_folder::kRosGoal.name);
+    app::print_ros_points(stdout, points, ros.bound);
     std::printf("  wrote %s/{%s}%s\n", cmd.output.c_str(), files.c_str(),
                 cmd.plot ? " and figures/" : "");
   }
@@ -217,6 +224,9 @@ int main(int argc, char** argv) {
   plan->add_flag(
       "--ros", plan_cmd.ros,
       "Also write OUTPUT/joint_trajectory.yaml (ROS 2 trajectory_msgs/msg/JointTrajectory)");
+  plan->add_flag("--ros-goal", plan_cmd.ros_goal,
+                 "Also write OUTPUT/follow_joint_trajectory_goal.yaml (ROS 2 "
+                 "control_msgs/action/FollowJointTrajectory goal)");
   plan->add_flag("--plot", plan_cmd.plot,
                  "Also draw the figures into OUTPUT/figures (needs gnuplot-nox)");
 

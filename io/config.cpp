@@ -186,18 +186,6 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   }
 }
 
-// `joints: [name1, name2]`: two distinct, non-empty names.
-std::array<std::string, 2> read_joints(const Reader& r, const YAML::Node& node) {
-  if (!node.IsSequence() || node.size() != 2)
-    r.fail(node, "joints", "must be a list of 2 joint names");
-  std::array<std::string, 2> names{r.text(node[0], "joints[0]"), r.text(node[1], "joints[1]")};
-  for (std::size_t i = 0; i < 2; ++i)
-    if (names[i].empty()) r.fail(node[i], "joints[" + std::to_string(i) + "]", "must not be empty");
-  if (names[0] == names[1])
-    r.fail(node, "joints", "must be two different names, got '" + names[0] + "' twice");
-  return names;
-}
-
 }  // namespace
 
 Config parse_config(const std::string& text, const std::string& source, const std::string& base_dir,
@@ -234,7 +222,7 @@ Config parse_config(const std::string& text, const std::string& source, const st
   for (const auto& assignment : overrides) apply_override(root, assignment);
   r.only_keys(root, "",
               {"method", "arm", "elbow", "path", "tf", "limits", "linear_scaling", "speed_profile",
-               "speed_fit", "output", "speed_limit", "joints"});
+               "speed_fit", "output", "speed_limit", "joints", "ros"});
   Config c;
   auto& p = c.problem;
   auto& paper = c.method.paper;
@@ -278,7 +266,8 @@ Config parse_config(const std::string& text, const std::string& source, const st
     p.arc_length_profile = read_arc_length_profile(r, sp);
   else if (sp && !sp.IsNull())
     p.profile = read_profile(r, sp);
-  if (root["joints"]) c.joints = read_joints(r, root["joints"]);
+  if (root["joints"]) read_joints(r, root["joints"], c);
+  if (root["ros"]) c.ros = read_ros(r, root["ros"]);
   if (root["speed_fit"]) paper.speed_fit = read_speed_fit(r, root["speed_fit"]);
   if (const auto sf = root["speed_fit"]; sf && sf["enforce_limits"])
     paper.enforce_limits = read_flag(r, sf["enforce_limits"], "speed_fit.enforce_limits");

@@ -115,6 +115,10 @@ class Reader {
   std::string source_;
 };
 
+// The ROS keys (config_ros.cpp): `joints` (names, offsets, directions) and `ros`.
+void read_joints(const Reader& r, const YAML::Node& node, Config& c);
+PointBound read_ros(const Reader& r, const YAML::Node& node);
+
 // The path readers (config_path.cpp).
 std::vector<Vec2> read_path(const Reader& r, const YAML::Node& node, const std::string& base_dir);
 void read_path_geometry(const Reader& r, const YAML::Node& node, Problem& p);

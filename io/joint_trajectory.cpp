@@ -1,10 +1,6 @@
 #include <twolink/io/joint_trajectory.hpp>
 
-#include <twolink/io/plan_folder.hpp>
-
 #include <twolink/dynamics.hpp>
-
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,11 +11,53 @@ namespace {
 
 std::int64_t to_ns(double t) { return static_cast<std::int64_t>(std::llround(t * 1e9)); }
 
+/// Share of the position tolerance one jump's ramp offset may take, so that the
+/// offsets of many jumps (their signs alternate on a bang-bang law) stay inside it.
+constexpr double kRampOffsetShare = 1.0 / 64.0;
+/// Acceleration jumps below this share of the largest acceleration limit are no jumps.
+constexpr double kJumpTolerance = 1e-7;
+/// The coarsest bounded selection is tried again with fewer evenly spaced points
+/// this often when the guarantee's additions took it over max_points.
+constexpr int kMaxPointsRetries = 8;
+
+// The quintic's coefficients of one joint on [0, h]: p(u) = sum c_k u^k.
+struct Coeffs {
+  double c0, c1, c2, c3, c4, c5;
+};
+Coeffs coeffs(const TrajectoryPoint& a, const TrajectoryPoint& b, int j) {
+  // The coefficients a controller computes for quintic interpolation.
+  const double h = b.t - a.t;
+  const double p0 = a.positions[j], v0 = a.velocities[j], a0 = a.accelerations[j];
+  const double p1 = b.positions[j], v1 = b.velocities[j], a1 = b.accelerations[j];
+  const double h2 = h * h, h3 = h2 * h, h4 = h3 * h, h5 = h4 * h;
+  return {
+      p0,
+      v0,
+      0.5 * a0,
+      (20.0 * (p1 - p0) - (8.0 * v1 + 12.0 * v0) * h - (3.0 * a0 - a1) * h2) / (2.0 * h3),
+      (30.0 * (p0 - p1) + (14.0 * v1 + 16.0 * v0) * h + (3.0 * a0 - 2.0 * a1) * h2) / (2.0 * h4),
+      (12.0 * (p1 - p0) - 6.0 * (v1 + v0) * h - (a0 - a1) * h2) / (2.0 * h5)};
+}
+
+struct Jump {
+  double g;  // [s] the break where the acceleration jumps
+  double d;  // [s] largest half-width of its window
+  std::int64_t ns;
+};
+
+struct Anchor {
+  std::int64_t ns;
+  std::int64_t jump_half_width = 0;  // > 0: a jump at ns, crossed by a window this wide [ns]
+};
+
 struct Selector {
   const Result& r;
   const PointSelectionOptions& o;
-  Vec2 offset = Vec2::Zero();  // ramp offsets so far, carried by every later point
+  std::vector<Jump> jumps;
+  Vec2 velocity_bound, acceleration_bound;  // largest ratios to the limits allowed
+  Vec2 offset = Vec2::Zero();               // ramp offsets so far, carried by every later point
   std::vector<TrajectoryPoint> out;
+  bool holds_all = true;
 
   State plan(double t) const {
     // The last point is the motion's end, whatever the nanosecond rounding.
@@ -56,155 +94,245 @@ struct Selector {
     return make(ns, s, p);
   }
 
-  // Largest deviation and limit excess of the quintic over [a, b].
-  bool holds(const TrajectoryPoint& a, const TrajectoryPoint& b) const {
+  // Within the tolerance of the plan itself, and within each limit (or the plan's
+  // own ratio where the plan is over it) plus the slack.
+  bool holds_at(const QuinticState& q, double t) const {
     const auto& lim = r.problem.limits;
-    const int n = o.samples_per_interval;
-    for (int k = 1; k < n; ++k) {
-      const double t = a.t + (b.t - a.t) * static_cast<double>(k) / n;
-      const QuinticState q = quintic_at(a, b, t);
-      const State s = plan(t);
-      for (int j = 0; j < 2; ++j) {
-        if (std::abs(q.p[j] - (s.phi[j] + offset[j])) > o.position_tolerance) return false;
-        const double vr = std::abs(q.v[j]) / lim.velocity[j];
-        const double ar = std::abs(q.a[j]) / lim.acceleration[j];
-        const double vplan = std::abs(s.dphi[j]) / lim.velocity[j];
-        const double aplan = std::abs(s.ddphi[j]) / lim.acceleration[j];
-        if (vr > std::max(1.0, vplan) + o.limit_slack) return false;
-        if (ar > std::max(1.0, aplan) + o.limit_slack) return false;
-      }
+    const Vec2 phi = plan(t).phi;
+    for (int j = 0; j < 2; ++j) {
+      if (std::abs(q.p[j] - phi[j]) > o.position_tolerance) return false;
+      if (std::abs(q.v[j]) / lim.velocity[j] > velocity_bound[j]) return false;
+      if (std::abs(q.a[j]) / lim.acceleration[j] > acceleration_bound[j]) return false;
     }
     return true;
   }
 
-  // Appends the points after `a` up to and including `b`, halving where needed.
-  void refine(const TrajectoryPoint& a, const TrajectoryPoint& b, int depth) {
-    if (depth < o.max_halvings && b.nanoseconds - a.nanoseconds > 2 && !holds(a, b)) {
-      const TrajectoryPoint mid = smooth_point((a.nanoseconds + b.nanoseconds) / 2);
-      refine(a, mid, depth + 1);
-      refine(mid, b, depth + 1);
+  // The quintic over [a, b] against the plan: at evenly spaced samples and where
+  // its acceleration (a cubic) peaks, exactly.
+  bool holds(const TrajectoryPoint& a, const TrajectoryPoint& b) const {
+    const int n = o.samples_per_interval;
+    const double h = b.t - a.t;
+    for (int k = 1; k < n; ++k) {
+      const double t = a.t + h * static_cast<double>(k) / n;
+      if (!holds_at(quintic_at(a, b, t), t)) return false;
+    }
+    for (int j = 0; j < 2; ++j) {
+      const Coeffs c = coeffs(a, b, j);
+      // a'(u) = 6 c3 + 24 c4 u + 60 c5 u^2 = 0
+      const double qa = 60.0 * c.c5, qb = 24.0 * c.c4, qc = 6.0 * c.c3;
+      double roots[2];
+      int count = 0;
+      if (std::abs(qa) > 0.0) {
+        const double disc = qb * qb - 4.0 * qa * qc;
+        if (disc >= 0.0) {
+          roots[count++] = (-qb + std::sqrt(disc)) / (2.0 * qa);
+          roots[count++] = (-qb - std::sqrt(disc)) / (2.0 * qa);
+        }
+      } else if (std::abs(qb) > 0.0) {
+        roots[count++] = -qc / qb;
+      }
+      for (int i = 0; i < count; ++i)
+        if (roots[i] > 0.0 && roots[i] < h &&
+            !holds_at(quintic_at(a, b, a.t + roots[i]), a.t + roots[i]))
+          return false;
+    }
+    return true;
+  }
+
+  // A jump strictly inside (lo, hi), nearest the middle, with its window fitted inside.
+  // (the jump's time, the half-width of its window) [ns]
+  std::optional<std::pair<std::int64_t, std::int64_t>> jump_inside(std::int64_t lo,
+                                                                   std::int64_t hi) const {
+    const auto first = std::upper_bound(jumps.begin(), jumps.end(), lo,
+                                        [](std::int64_t v, const Jump& j) { return v < j.ns; });
+    const double mid = 0.5 * static_cast<double>(lo + hi);
+    std::optional<std::pair<std::int64_t, std::int64_t>> best;
+    double best_distance = 0.0;
+    for (auto it = first; it != jumps.end() && it->ns < hi; ++it) {
+      const auto room = std::min(it->ns - lo, hi - it->ns) / 4;
+      const auto d = std::min<std::int64_t>(to_ns(it->d), room);
+      if (d < 1) continue;
+      const double distance = std::abs(static_cast<double>(it->ns) - mid);
+      if (!best || distance < best_distance) {
+        best = std::pair{it->ns, d};
+        best_distance = distance;
+      }
+    }
+    return best;
+  }
+
+  // Appends the points after out.back() up to and including the one at `hi`,
+  // splitting at a jump inside or in half where the quintic does not hold.
+  void refine(std::int64_t hi, int depth) {
+    const TrajectoryPoint a = out.back();
+    const TrajectoryPoint b = smooth_point(hi);
+    if (holds(a, b)) {
+      out.push_back(b);
       return;
     }
-    out.push_back(b);
+    if (depth >= o.max_depth || hi - a.nanoseconds <= 2) {
+      holds_all = false;
+      out.push_back(b);
+      return;
+    }
+    if (const auto jump = jump_inside(a.nanoseconds, hi)) {
+      cross_jump(jump->first, jump->second, depth + 1);
+      refine(hi, depth + 1);
+      return;
+    }
+    refine((a.nanoseconds + hi) / 2, depth + 1);
+    refine(hi, depth + 1);
+  }
+
+  // Appends the points up to the right end of the window [g - d, g + d] around a
+  // jump; where the ramp across it does not hold (the plan's acceleration is not
+  // constant enough on both sides, near a corner), the window is halved.
+  void cross_jump(std::int64_t g, std::int64_t d, int depth) {
+    const std::size_t size = out.size();
+    const Vec2 saved_offset = offset;
+    for (;;) {
+      refine(g - d, depth);
+      const TrajectoryPoint left = out.back();
+      const TrajectoryPoint right = ramp_point(g + d, left);
+      if (holds(left, right)) {
+        out.push_back(right);
+        return;
+      }
+      if (d <= 1) {
+        holds_all = false;
+        out.push_back(right);
+        return;
+      }
+      out.resize(size);
+      offset = saved_offset;
+      d /= 2;
+    }
+  }
+
+  void run(const std::vector<Anchor>& anchors) {
+    out.push_back(smooth_point(0));
+    for (const Anchor& an : anchors) {
+      if (an.ns <= out.back().nanoseconds) continue;  // pieces shorter than 1 ns
+      if (an.jump_half_width > 0)
+        cross_jump(an.ns, an.jump_half_width, 0);
+      else
+        refine(an.ns, 0);
+    }
   }
 };
 
-}  // namespace
-
-QuinticState quintic_at(const TrajectoryPoint& a, const TrajectoryPoint& b, double t) {
-  // The coefficients a controller computes for quintic interpolation.
-  const double h = b.t - a.t;
-  const double u = t - a.t;
-  QuinticState s;
-  for (int j = 0; j < 2; ++j) {
-    const double p0 = a.positions[j], v0 = a.velocities[j], a0 = a.accelerations[j];
-    const double p1 = b.positions[j], v1 = b.velocities[j], a1 = b.accelerations[j];
-    const double h2 = h * h, h3 = h2 * h, h4 = h3 * h, h5 = h4 * h;
-    const double c3 =
-        (20.0 * (p1 - p0) - (8.0 * v1 + 12.0 * v0) * h - (3.0 * a0 - a1) * h2) / (2.0 * h3);
-    const double c4 =
-        (30.0 * (p0 - p1) + (14.0 * v1 + 16.0 * v0) * h + (3.0 * a0 - 2.0 * a1) * h2) / (2.0 * h4);
-    const double c5 = (12.0 * (p1 - p0) - 6.0 * (v1 + v0) * h - (a0 - a1) * h2) / (2.0 * h5);
-    s.p[j] = p0 + u * (v0 + u * (0.5 * a0 + u * (c3 + u * (c4 + u * c5))));
-    s.v[j] = v0 + u * (a0 + u * (3.0 * c3 + u * (4.0 * c4 + u * 5.0 * c5)));
-    s.a[j] = a0 + u * (6.0 * c3 + u * (12.0 * c4 + u * 20.0 * c5));
-  }
-  return s;
-}
-
-std::vector<TrajectoryPoint> joint_trajectory_points(const Result& r,
-                                                     const PointSelectionOptions& o) {
+// Every break where the acceleration jumps, with its window's half-width.
+std::vector<Jump> find_jumps(const Result& r, const PointSelectionOptions& o,
+                             std::vector<std::int64_t>* smooth_breaks) {
   const auto b = r.breaks();
-  if (b.size() < 2 || !(r.duration > 0.0)) return {};
-  // Where the points go: the ends, every smooth break, both sides of every jump.
-  struct Anchor {
-    std::int64_t ns;
-    bool ramp_end;
-  };
-  std::vector<Anchor> anchors{{0, false}};
-  const double jump_tol = 1e-7 * r.problem.limits.acceleration.maxCoeff();
+  std::vector<Jump> jumps;
+  const double jump_tol = kJumpTolerance * r.problem.limits.acceleration.maxCoeff();
   for (std::size_t i = 1; i + 1 < b.size(); ++i) {
     const double g = b[i];
     const double before = g - b[i - 1], after = b[i + 1] - g;
     const Vec2 left = r.state(g - 1e-9 * before).ddphi;
     const Vec2 right = r.state(g).ddphi;
-    if ((left - right).cwiseAbs().maxCoeff() <= jump_tol) {
-      anchors.push_back({to_ns(g), false});
+    const double jump = (left - right).cwiseAbs().maxCoeff();
+    if (jump <= jump_tol) {
+      if (smooth_breaks) smooth_breaks->push_back(to_ns(g));
       continue;
     }
-    const double d = std::min({o.jump_window, 0.25 * before, 0.25 * after});
-    anchors.push_back({to_ns(g - d), false});
-    anchors.push_back({to_ns(g + d), true});
+    // The ramp's offset |jump| d^2 / 6 stays within its share of the tolerance.
+    const double d_offset = std::sqrt(6.0 * kRampOffsetShare * o.position_tolerance / jump);
+    jumps.push_back(
+        {g, std::min({o.jump_window, 0.25 * before, 0.25 * after, d_offset}), to_ns(g)});
   }
-  anchors.push_back({to_ns(r.duration), false});
-
-  Selector sel{r, o, Vec2::Zero(), {}};
-  sel.out.push_back(sel.smooth_point(0));
-  for (std::size_t k = 1; k < anchors.size(); ++k) {
-    const Anchor& an = anchors[k];
-    if (an.ns <= sel.out.back().nanoseconds) continue;  // pieces shorter than 1 ns
-    const TrajectoryPoint left = sel.out.back();
-    if (an.ramp_end) {
-      sel.out.push_back(sel.ramp_point(an.ns, left));
-    } else {
-      sel.refine(left, sel.smooth_point(an.ns), 0);
-    }
-  }
-  return sel.out;
+  return jumps;
 }
 
-namespace {
-
-// The shortest round-trip form, spelt so that YAML 1.1 readers (PyYAML, which
-// `ros2 topic pub` uses) take it as a float: a '.' in the mantissa, a signed exponent.
-std::string yaml_float(double v) {
-  std::string s = fmt::format("{}", v);
-  const auto e = s.find_first_of("eE");
-  std::string mantissa = s.substr(0, e), exponent = e == std::string::npos ? "" : s.substr(e + 1);
-  if (mantissa.find('.') == std::string::npos) mantissa += ".0";
-  if (exponent.empty()) return mantissa;
-  if (exponent[0] != '-' && exponent[0] != '+') exponent = "+" + exponent;
-  return mantissa + "e" + exponent;
+SelectedPoints run_selector(const Result& r, const PointSelectionOptions& o,
+                            const std::vector<Jump>& jumps, const std::vector<Anchor>& anchors) {
+  Selector sel{r, o, jumps, {}, {}, Vec2::Zero(), {}, true};
+  const Vec2 slack = Vec2::Constant(o.limit_slack);
+  sel.velocity_bound = r.limits.velocity_ratio.cwiseMax(Vec2::Ones()) + slack;
+  sel.acceleration_bound = r.limits.acceleration_ratio.cwiseMax(Vec2::Ones()) + slack;
+  sel.run(anchors);
+  return {std::move(sel.out), 0, sel.holds_all};
 }
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
+// Evenly spaced times (none inside a jump's window: one point there cannot hold).
+std::vector<Anchor> even_anchors(const std::vector<double>& times, const std::vector<Jump>& jumps,
+                                 double window) {
+  std::vector<Anchor> anchors;
+  for (const double t : times) {
+    std::int64_t ns = to_ns(t);
+    const auto it = std::lower_bound(jumps.begin(), jumps.end(), t - window,
+                                     [](const Jump& j, double v) { return j.g < v; });
+    for (auto j = it; j != jumps.end() && j->g <= t + window; ++j)
+      if (std::abs(j->g - t) <= j->d) ns = to_ns(j->g - j->d);
+    if (anchors.empty() || ns > anchors.back().ns) anchors.push_back({ns});
+  }
+  return anchors;
 }
 
 }  // namespace
 
-std::string joint_trajectory_yaml(const std::vector<TrajectoryPoint>& points,
-                                  const std::array<std::string, 2>& names) {
-  std::string y;
-  y += "header:\n  stamp: {sec: 0, nanosec: 0}\n  frame_id: ''\n";
-  y += "joint_names: [" + quoted(names[0]) + ", " + quoted(names[1]) + "]\n";
-  if (points.empty()) return y + "points: []\n";
-  y += "points:\n";
-  for (const auto& p : points) {
-    const std::int64_t sec = p.nanoseconds / 1000000000;
-    const std::int64_t nsec = p.nanoseconds % 1000000000;
-    y += fmt::format(
-        "  - positions: [{}, {}]\n    velocities: [{}, {}]\n    accelerations: [{}, {}]\n"
-        "    effort: [{}, {}]\n    time_from_start: {{sec: {}, nanosec: {}}}\n",
-        yaml_float(p.positions[0]), yaml_float(p.positions[1]), yaml_float(p.velocities[0]),
-        yaml_float(p.velocities[1]), yaml_float(p.accelerations[0]), yaml_float(p.accelerations[1]),
-        yaml_float(p.effort[0]), yaml_float(p.effort[1]), sec, nsec);
+QuinticState quintic_at(const TrajectoryPoint& a, const TrajectoryPoint& b, double t) {
+  const double u = t - a.t;
+  QuinticState s;
+  for (int j = 0; j < 2; ++j) {
+    const Coeffs c = coeffs(a, b, j);
+    s.p[j] = c.c0 + u * (c.c1 + u * (c.c2 + u * (c.c3 + u * (c.c4 + u * c.c5))));
+    s.v[j] = c.c1 + u * (2.0 * c.c2 + u * (3.0 * c.c3 + u * (4.0 * c.c4 + u * 5.0 * c.c5)));
+    s.a[j] = 2.0 * c.c2 + u * (6.0 * c.c3 + u * (12.0 * c.c4 + u * 20.0 * c.c5));
   }
-  return y;
+  return s;
 }
 
-std::string joint_trajectory_yaml(const Result& result, const std::array<std::string, 2>& names) {
-  return joint_trajectory_yaml(joint_trajectory_points(result), names);
+SelectedPoints select_points(const Result& r, const PointBound& bound,
+                             const PointSelectionOptions& o) {
+  const auto b = r.breaks();
+  if (b.size() < 2 || !(r.duration > 0.0)) return {};
+  std::vector<std::int64_t> smooth;
+  const std::vector<Jump> jumps = find_jumps(r, o, &smooth);
+  const std::int64_t end = to_ns(r.duration);
+  if (!bound.rate && !bound.max_points) {
+    // Every smooth break, and both sides of every jump.
+    std::vector<Anchor> anchors;
+    std::size_t k = 0;
+    for (const Jump& j : jumps) {
+      for (; k < smooth.size() && smooth[k] < j.ns; ++k) anchors.push_back({smooth[k]});
+      anchors.push_back({j.ns, std::max<std::int64_t>(1, to_ns(j.d))});
+    }
+    for (; k < smooth.size(); ++k) anchors.push_back({smooth[k]});
+    anchors.push_back({end});
+    return run_selector(r, o, jumps, anchors);
+  }
+  if (bound.rate) {
+    const auto anchors = even_anchors(sample_times(r.duration, *bound.rate), jumps, o.jump_window);
+    SelectedPoints s = run_selector(r, o, jumps, anchors);
+    s.added = s.points.size() - std::min(s.points.size(), anchors.size() + 1);
+    return s;
+  }
+  // max_points: evenly spaced, fewer again when the guarantee's additions went over.
+  const std::size_t n_max = std::max<std::size_t>(2, *bound.max_points);
+  std::size_t n = n_max;
+  SelectedPoints best;
+  for (int attempt = 0; attempt <= kMaxPointsRetries; ++attempt) {
+    std::vector<double> times(n);
+    for (std::size_t i = 0; i < n; ++i)
+      times[i] = r.duration * static_cast<double>(i) / static_cast<double>(n - 1);
+    times.erase(times.begin());  // the selector starts at 0 itself
+    SelectedPoints s = run_selector(r, o, jumps, even_anchors(times, jumps, o.jump_window));
+    const bool better = best.points.empty() || (s.holds && !best.holds) ||
+                        (s.holds == best.holds && s.points.size() < best.points.size());
+    if (better) best = std::move(s);
+    if (best.points.size() <= n_max || n == 2) break;
+    const std::size_t excess = best.points.size() - n_max;
+    n = excess + 2 >= n ? 2 : n - excess;
+  }
+  best.added = best.points.size() - std::min(best.points.size(), n_max);
+  return best;
 }
 
-std::string waypoints_csv(const std::vector<TrajectoryPoint>& points) {
-  std::string csv = std::string(plan_folder::kWaypoints.header) + "\n";
-  for (const auto& w : points)
-    csv += fmt::format("{},{},{},{},{},{},{}\n", w.t, w.positions[0], w.positions[1],
-                       w.velocities[0], w.velocities[1], w.accelerations[0], w.accelerations[1]);
-  return csv;
+std::vector<TrajectoryPoint> joint_trajectory_points(const Result& r,
+                                                     const PointSelectionOptions& o) {
+  return select_points(r, {}, o).points;
 }
 
 }  // namespace twolink::io

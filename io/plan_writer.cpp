@@ -107,9 +107,23 @@ void add_task_checks(json& s, json& final_, const Result& r) {
   }
 }
 
+// The points of waypoints.csv and the joints they are written for.
+void add_ros(json& s, const SelectedPoints& ros, const JointConventions& joints) {
+  json list = json::array();
+  for (int j = 0; j < 2; ++j)
+    list.push_back({{"name", joints.names[j]},
+                    {"offset", joints.offset[j]},
+                    {"direction", joints.direction[j]}});
+  s["ros"] = {{"points", ros.points.size()},
+              {"points_added", ros.added},
+              {"guarantee_met", ros.holds},
+              {"joints", list}};
+}
+
 }  // namespace
 
-std::string summary_json(const Result& r, const std::vector<Sample>& samples, double rate) {
+std::string summary_json(const Result& r, const std::vector<Sample>& samples, double rate,
+                         const SelectedPoints* ros, const JointConventions& joints) {
   const Problem& in = r.problem;
   json s;
   s["twolink_version"] = kVersion;
@@ -146,6 +160,7 @@ std::string summary_json(const Result& r, const std::vector<Sample>& samples, do
   add_task_checks(s, final_, r);
   s["final"] = final_;
   s["output"] = {{"rate", rate}, {"samples", samples.size()}};
+  add_ros(s, ros ? *ros : select_points(r, {}), joints);
   return s.dump(2) + "\n";
 }
 
@@ -192,15 +207,29 @@ std::string iterations_csv(const PaperDetails& d) {
 
 }  // namespace
 
-void write_plan_files(const std::filesystem::path& dir, const Result& r,
-                      const std::vector<Sample>& samples, double rate) {
-  write_text(dir / pf::kSummary.name, summary_json(r, samples, rate));
+SelectedPoints write_plan_files(const std::filesystem::path& dir, const Result& r,
+                                const std::vector<Sample>& samples, double rate,
+                                const RosOutput& ros) {
+  const SelectedPoints points = select_points(r, ros.bound);
+  write_text(dir / pf::kSummary.name, summary_json(r, samples, rate, &points, ros.joints));
   write_text(dir / pf::kTrajectory.name, trajectory_csv(samples));
   write_text(dir / pf::kKnots.name, knots_csv(r));
   if (const auto* d = r.paper()) write_text(dir / pf::kIterations.name, iterations_csv(*d));
-  write_text(dir / pf::kWaypoints.name, waypoints_csv(joint_trajectory_points(r)));
+  write_text(dir / pf::kWaypoints.name, waypoints_csv(to_arm_frame(points.points, ros.joints)));
   write_figure_data(dir, r, rate);
   write_text(dir / pf::kMarker, std::string("twolink ") + kVersion + "\n");
+  return points;
+}
+
+void write_ros_files(const std::filesystem::path& dir, const Result& r, const RosOutput& ros,
+                     bool message, bool goal) {
+  if (!message && !goal) return;
+  const auto points = to_arm_frame(select_points(r, ros.bound).points, ros.joints);
+  if (message)
+    write_text(dir / pf::kJointTrajectory.name, joint_trajectory_yaml(points, ros.joints.names));
+  if (goal)
+    write_text(dir / pf::kRosGoal.name,
+               follow_joint_trajectory_goal_yaml(points, ros.joints.names));
 }
 
 }  // namespace twolink::io

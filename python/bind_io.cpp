@@ -10,6 +10,7 @@ PyResult plan_config(const io::Config& c) {
   out.r = plan(c.problem, c.method);
   out.rate = c.output.rate;
   out.joints = c.joints;
+  out.ros = c.ros_output();
   return out;
 }
 
@@ -36,6 +37,7 @@ std::vector<PyResult> plan_many(const std::vector<io::Config>& configs, std::opt
           planner.plan(c.problem, c.method, results[i].r);
           results[i].rate = c.output.rate;
           results[i].joints = c.joints;
+          results[i].ros = c.ros_output();
         }
       } catch (...) {
         mine = std::current_exception();
@@ -64,6 +66,10 @@ void bind_config(py::module_& m) {
   py::class_<io::OutputOptions> out(m, "OutputOptions", "Output options of a configuration.");
   out.def(py::init<>())
       .def_readwrite("rate", &io::OutputOptions::rate, "[Hz] sampling rate of trajectory.csv");
+  py::class_<io::PointBound> bound(m, "PointBound", "At most one bound on the ROS points written.");
+  bound.def(py::init<>())
+      .def_readwrite("max_points", &io::PointBound::max_points, "at most this many points")
+      .def_readwrite("rate", &io::PointBound::rate, "[Hz] evenly spaced points");
   py::class_<io::Config> config(
       m, "Config",
       "A configuration as `twolink plan` reads it: problem, method options, "
@@ -72,7 +78,11 @@ void bind_config(py::module_& m) {
       .def_readwrite("problem", &io::Config::problem, "Problem")
       .def_readwrite("method", &io::Config::method, "MethodOptions")
       .def_readwrite("output", &io::Config::output, "OutputOptions")
-      .def_readwrite("joints", &io::Config::joints, "Joint names [2] of the ROS output");
+      .def_readwrite("joints", &io::Config::joints, "Joint names [2] of the ROS output")
+      .def_readwrite("joint_offset", &io::Config::joint_offset,
+                     "[rad] the real arm's joint q = joint_direction * phi + joint_offset")
+      .def_readwrite("joint_direction", &io::Config::joint_direction, "+1 or -1 per joint")
+      .def_readwrite("ros", &io::Config::ros, "PointBound: ros.max_points or ros.rate");
   copyable(config);
 
   m.def(

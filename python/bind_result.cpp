@@ -69,6 +69,13 @@ std::array<std::string, 2> names_or(const std::optional<std::array<std::string, 
   return names ? *names : r.joints;
 }
 
+// summary.json of a result at `rate` with the points of its ROS output.
+std::string summary_text(const PyResult& p, double rate) {
+  const io::RosOutput ros = ros_of(p);
+  const io::SelectedPoints pts = io::select_points(p.r, ros.bound);
+  return io::summary_json(p.r, sample(p.r, rate), rate, &pts, ros.joints);
+}
+
 void require_planned(const PyResult& r) {
   if (r.r.status.code == StatusCode::invalid_input) throw InputError(r.r.status.message);
 }
@@ -245,7 +252,7 @@ void bind_result(py::module_& m) {
             const double r = rate.value_or(p.rate);
             if (!(r > 0.0) || !std::isfinite(r))
               throw InputError("rate must be positive and finite");
-            return json_loads(io::summary_json(p.r, sample(p.r, r), r));
+            return json_loads(summary_text(p, r));
           },
           arg("rate") = py::none(),
           "summary.json as a dict (equal to the CLI's for the same configuration).")
@@ -254,14 +261,14 @@ void bind_result(py::module_& m) {
           [](const PyResult& p, std::optional<double> rate) {
             require_planned(p);
             const double r = rate.value_or(p.rate);
-            return io::summary_json(p.r, sample(p.r, r), r);
+            return summary_text(p, r);
           },
           arg("rate") = py::none(), "summary.json as text.")
       .def(
           "waypoints",
           [](const PyResult& p) {
             require_planned(p);
-            return points_dict(io::joint_trajectory_points(p.r));
+            return points_dict(arm_points(p));
           },
           "The JointTrajectory points as arrays: t [s], nanoseconds, positions, velocities, "
           "accelerations, effort ((n, 2) each).")
@@ -269,7 +276,7 @@ void bind_result(py::module_& m) {
           "joint_trajectory",
           [](const PyResult& p, std::optional<std::array<std::string, 2>> names) {
             require_planned(p);
-            const auto pts = io::joint_trajectory_points(p.r);
+            const auto pts = arm_points(p);
             py::list points;
             for (const auto& q : pts) {
               py::dict d;
@@ -302,7 +309,7 @@ void bind_result(py::module_& m) {
           "joint_trajectory_yaml",
           [](const PyResult& p, std::optional<std::array<std::string, 2>> names) {
             require_planned(p);
-            return io::joint_trajectory_yaml(p.r, names_or(names, p));
+            return io::joint_trajectory_yaml(arm_points(p), names_or(names, p));
           },
           arg("joint_names") = py::none(),
           "trajectory_msgs/msg/JointTrajectory as YAML (the content of joint_trajectory.yaml).")
@@ -311,7 +318,7 @@ void bind_result(py::module_& m) {
           [](const PyResult& p, const std::string& dir, std::optional<double> rate) {
             require_planned(p);
             const double r = rate.value_or(p.rate);
-            io::write_plan_files(dir, p.r, sample(p.r, r), r);
+            io::write_plan_files(dir, p.r, sample(p.r, r), r, ros_of(p));
           },
           arg("dir"), arg("rate") = py::none(),
           "Writes the plan folder's files into an existing folder `dir`.")

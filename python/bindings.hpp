@@ -35,7 +35,21 @@ struct PyResult {
   Result r;
   double rate = 100.0;
   std::array<std::string, 2> joints = io::kDefaultJointNames;
+  io::RosOutput ros;  // the joint conventions and the bound on the points (names: `joints`)
 };
+
+/// The ROS output of a result: its conventions and bound, the names as set now.
+inline io::RosOutput ros_of(const PyResult& p) {
+  io::RosOutput ros = p.ros;
+  ros.joints.names = p.joints;
+  return ros;
+}
+
+/// The ROS points of a result in the arm's frame.
+inline std::vector<io::TrajectoryPoint> arm_points(const PyResult& p) {
+  const io::RosOutput ros = ros_of(p);
+  return io::to_arm_frame(io::select_points(p.r, ros.bound).points, ros.joints);
+}
 
 inline py::array_t<double> vec(std::span<const double> v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));

@@ -105,3 +105,9 @@ twolink_add_test(test_campaign)
 
 twolink_add_test(test_regressions)
 target_link_libraries(test_regressions PRIVATE twolink_io)
+
+if(TARGET twolink_io)
+  # The ROS output for a real arm: names, joint conventions, bounded points, the goal.
+  twolink_add_test(test_ros_output)
+  target_link_libraries(test_ros_output PRIVATE twolink_io ${TWOLINK_YAML_TARGET})
+endif()

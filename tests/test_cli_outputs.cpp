@@ -60,7 +60,8 @@ TEST_F(Cli, RosFlagWritesTheJointTrajectoryWithTheConfiguredJointNames) {
     std::ifstream in(out() / "joint_trajectory.yaml");
     std::stringstream text;
     text << in.rdbuf();
-    EXPECT_TRUE(contains(text.str(), "joint_names: ['shoulder', 'elbow']\n")) << text.str();
+    // Names double-quoted, with YAML escapes for what is not printable.
+    EXPECT_TRUE(contains(text.str(), "joint_names: [\"shoulder\", \"elbow\"]\n")) << text.str();
     EXPECT_TRUE(contains(text.str(), "time_from_start: {sec: 0, nanosec: 0}")) << text.str();
     // waypoints.csv: the same points, one row each.
     const Csv waypoints = read_csv(out() / "waypoints.csv");
@@ -72,6 +73,24 @@ TEST_F(Cli, RosFlagWritesTheJointTrajectoryWithTheConfiguredJointNames) {
   // Without the flag, no such file.
   ASSERT_EQ(plan(config(kValid)).code, 0);
   EXPECT_FALSE(fs::exists(out() / "joint_trajectory.yaml"));
+  EXPECT_FALSE(fs::exists(out() / "follow_joint_trajectory_goal.yaml"));
+}
+
+TEST_F(Cli, RosGoalAndABoundOnThePointsAreWrittenAndCounted) {
+  const Result r =
+      plan(config("method: optimal\nros: {max_points: 12}\n" + kValid), {"--ros-goal"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "follow_joint_trajectory_goal.yaml")) << r.out;
+  EXPECT_TRUE(contains(r.out, "ros: ")) << r.out;
+  EXPECT_TRUE(fs::exists(out() / "follow_joint_trajectory_goal.yaml"));
+  EXPECT_FALSE(fs::exists(out() / "joint_trajectory.yaml"));
+  const json s = read_json(out() / "summary.json");
+  const auto points = s["ros"]["points"].get<std::size_t>();
+  const auto added = s["ros"]["points_added"].get<std::size_t>();
+  EXPECT_EQ(read_csv(out() / "waypoints.csv").rows.size(), points);
+  EXPECT_TRUE(points <= 12 || points == 12 + added) << points << " " << added;
+  // The report says when the guarantee added points beyond the bound.
+  EXPECT_EQ(contains(r.out, "added beyond the bound"), added > 0) << r.out;
 }
 
 TEST_F(Cli, OptimalMethodKeepsTorqueLimits) {

@@ -122,11 +122,19 @@ class OutputOptions:
     rate: float
     def __init__(self) -> None: ...
 
+class PointBound:
+    max_points: Optional[int]
+    rate: Optional[float]
+    def __init__(self) -> None: ...
+
 class Config:
     problem: Problem
     method: MethodOptions
     output: OutputOptions
     joints: List[str]
+    joint_offset: np.ndarray      # [rad] q = joint_direction * phi + joint_offset
+    joint_direction: np.ndarray   # +1 or -1 per joint
+    ros: PointBound
     def __init__(self) -> None: ...
     def copy(self) -> Config: ...
 

@@ -3,6 +3,8 @@
 // vector sizes are errors that name the key (and the line).
 #pragma once
 
+#include <twolink/io/joint_trajectory.hpp>
+
 #include <twolink/options.hpp>
 #include <twolink/problem.hpp>
 
@@ -22,8 +24,18 @@ struct Config {
   Problem problem;
   MethodOptions method;
   OutputOptions output;
-  /// Joint names of the ROS JointTrajectory output (key `joints: [shoulder, elbow]`).
+  /// Joint names of the ROS JointTrajectory output (key `joints: [shoulder, elbow]`,
+  /// or `joints: [{name: shoulder, offset: 1.5708, direction: -1}, ...]`).
   std::array<std::string, 2> joints{"joint1", "joint2"};
+  /// The real arm's joint q_j = joint_direction_j * phi_j + joint_offset_j, in the ROS
+  /// files and waypoints.csv (every other output is in the model's frame).
+  Vec2 joint_offset = Vec2::Zero();     // [rad]
+  Vec2 joint_direction = Vec2::Ones();  // +1 or -1
+  /// `ros: {max_points: N}` or `ros: {rate: HZ}`: the points written (at most one).
+  PointBound ros;
+
+  /// The ROS output this configuration asks for.
+  RosOutput ros_output() const { return {{joints, joint_offset, joint_direction}, ros}; }
 };
 
 /// Overrides applied after reading, before any check: each "KEY=VALUE" with KEY

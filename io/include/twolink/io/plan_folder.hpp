@@ -33,6 +33,8 @@ inline constexpr File kIterationKnots{"iteration_knots.csv",
 inline constexpr File kWaypoints{"waypoints.csv", "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2"};
 // With `plan --ros` only: trajectory_msgs/msg/JointTrajectory.
 inline constexpr File kJointTrajectory{"joint_trajectory.yaml", ""};
+// With `plan --ros-goal` only: a control_msgs/action/FollowJointTrajectory goal.
+inline constexpr File kRosGoal{"follow_joint_trajectory_goal.yaml", ""};
 
 /// Marks a folder as twolink's own, so that a later run may replace it.
 inline constexpr std::string_view kMarker = ".twolink-plan";

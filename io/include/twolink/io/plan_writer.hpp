@@ -3,6 +3,8 @@
 // them). Every number is written in the shortest form that reads back exactly.
 #pragma once
 
+#include <twolink/io/joint_trajectory.hpp>
+
 #include <twolink/result.hpp>
 
 #include <filesystem>
@@ -12,13 +14,23 @@
 namespace twolink::io {
 
 /// The summary of a result as JSON text (the content of summary.json).
-std::string summary_json(const Result& result, const std::vector<Sample>& samples, double rate);
+/// `ros` are the points of waypoints.csv (summary `ros: {points, points_added}` and the
+/// joint conventions); nullptr: the points without a bound, in the model's frame.
+std::string summary_json(const Result& result, const std::vector<Sample>& samples, double rate,
+                         const SelectedPoints* ros = nullptr, const JointConventions& joints = {});
 
 /// trajectory.csv of the samples.
 std::string trajectory_csv(const std::vector<Sample>& samples);
 
 /// Writes every file of the result's plan folder into `dir` (which must exist).
-void write_plan_files(const std::filesystem::path& dir, const Result& result,
-                      const std::vector<Sample>& samples, double rate);
+/// waypoints.csv holds the points `ros` asks for, in the arm's frame; returns them
+/// (in the model's frame).
+SelectedPoints write_plan_files(const std::filesystem::path& dir, const Result& result,
+                                const std::vector<Sample>& samples, double rate,
+                                const RosOutput& ros = {});
+
+/// The ROS files of `plan --ros` / `--ros-goal`, of the same points as waypoints.csv.
+void write_ros_files(const std::filesystem::path& dir, const Result& result, const RosOutput& ros,
+                     bool message, bool goal);
 
 }  // namespace twolink::io
