@@ -107,6 +107,7 @@ add_library(twolink
   src/optimal/plan_optimal.cpp
   src/result.cpp
   src/planner.cpp
+  src/simulation/simulate.cpp
   src/jerk/grid.cpp src/jerk/ipm.cpp src/jerk/ipm_blocks.cpp src/jerk/ipm_kkt.cpp src/jerk/nlp.cpp src/jerk/check.cpp src/jerk/law.cpp src/jerk/plan.cpp
   src/jerk/seven_segment.cpp src/jerk/start.cpp src/jerk/plan_jerk.cpp)
 add_library(twolink::twolink ALIAS twolink)
@@ -159,6 +160,10 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
     io/plan_writer.cpp
     io/joint_trajectory.cpp
     io/ros_yaml.cpp
+    io/planned_motion.cpp
+    io/plan_check.cpp
+    io/simulation_io.cpp
+    io/figures_simulation.cpp
     io/atomic_dir.cpp
     io/csv.cpp
     io/paper_example.cpp
@@ -180,7 +185,7 @@ endif()
 
 if(TWOLINK_BUILD_APP)
   find_package(CLI11 REQUIRED)
-  add_executable(twolink_cli app/main.cpp app/report.cpp app/report_arm.cpp)
+  add_executable(twolink_cli app/main.cpp app/report.cpp app/report_arm.cpp app/arm_commands.cpp)
   set_target_properties(twolink_cli PROPERTIES OUTPUT_NAME twolink)
   target_link_libraries(twolink_cli PRIVATE twolink_io CLI11::CLI11 fmt::fmt)
   twolink_warnings(twolink_cli)

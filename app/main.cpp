@@ -1,5 +1,7 @@
 // The `twolink` command-line tool: subcommands only, no maths.
 //   twolink plan CONFIG.yaml -o DIR    plan and write the plan folder (--ros, --ros-goal)
+//   twolink simulate DIR [--set K=V]   the plan on the real arm under a joint controller
+//   twolink check DIR [--set K=V]      the plan against changed arm parameters or limits
 //   twolink paper [-o DIR]             the paper's example, N = 61 and 121
 // Exit codes: 0 success, 2 invalid input, 3 a plan that exceeds a limit (written),
 // 4 limits that admit no motion (nothing written), 1 anything else.
@@ -12,6 +14,7 @@
 #include <twolink/io/paper_report.hpp>
 #include <twolink/io/plan_folder.hpp>
 #include <twolink/io/plan_writer.hpp>
+#include "arm_commands.hpp"
 #include "report.hpp"
 #include "report_arm.hpp"
 
@@ -235,6 +238,30 @@ int main(int argc, char** argv) {
       "plot", "Draw the figures of a plan folder into DIR/figures (needs gnuplot-nox)");
   plot->add_option("dir", plot_dir, "Plan folder written by twolink plan")->required();
 
+  app::SimulateCommand sim_cmd;
+  auto* sim = app.add_subcommand(
+      "simulate", "Simulate a plan folder's motion on the real arm under a joint controller");
+  sim->add_option("dir", sim_cmd.dir, "Plan folder written by twolink plan")->required();
+  sim->add_option("--set", sim_cmd.overrides,
+                  "KEY=VALUE of the simulate: keys (arm.mb=3, rate=1000, bandwidth=30, kp=[..], "
+                  "kd=[..], feedforward=false, encoder_resolution=1e-4); repeatable")
+      ->allow_extra_args(false);
+  sim->add_option("-o,--output", sim_cmd.output,
+                  "Write simulation.csv, simulation.json (and figures/) here instead of into DIR");
+  sim->add_flag("--plot", sim_cmd.plot, "Also draw the figures (needs gnuplot-nox)");
+
+  app::CheckCommand check_cmd;
+  auto* check = app.add_subcommand(
+      "check",
+      "Re-evaluate a plan folder against changed arm parameters or limits (no replanning)");
+  check->add_option("dir", check_cmd.dir, "Plan folder written by twolink plan")->required();
+  check
+      ->add_option("--set", check_cmd.overrides,
+                   "KEY=VALUE: arm.*, limits.* or speed_limit changed (e.g. arm.mb=4); repeatable")
+      ->allow_extra_args(false);
+  check->add_flag("--json", check_cmd.json,
+                  "Print summary.json with the re-evaluated maxima in final");
+
   std::string paper_output;
   auto* paper = app.add_subcommand("paper", "Run the paper's example (N = 61 and 121, built in)");
   paper->add_option("-o,--output", paper_output,
@@ -255,6 +282,8 @@ int main(int argc, char** argv) {
   try {
     if (plan->parsed()) return run_plan(plan_cmd);
     if (plot->parsed()) return run_plot(plot_dir);
+    if (sim->parsed()) return app::run_simulate(sim_cmd);
+    if (check->parsed()) return app::run_check(check_cmd);
     return run_paper(paper_output, paper_no_plot);
   } catch (const twolink::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -15,7 +15,8 @@ void print_ros_points(std::FILE* out, const io::SelectedPoints& points,
                points.added);
   fmt::print(out, "\n");
   if (!points.holds)
-    fmt::print(out, "  ros: warning: an interval of the points could not be made to hold the plan\n");
+    fmt::print(out,
+               "  ros: warning: an interval of the points could not be made to hold the plan\n");
 }
 
 }  // namespace twolink::app

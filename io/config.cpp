@@ -144,10 +144,8 @@ void read_tf(const Reader& r, const YAML::Node& node, PaperOptions& paper) {
 
 }  // namespace
 
-namespace {
-
 // Sets root[k1][k2]...[kn] = VALUE for one "KEY=VALUE" override.
-void apply_override(YAML::Node& root, const std::string& assignment) {
+void detail::apply_override(YAML::Node& root, const std::string& assignment) {
   const auto fail = [&](const std::string& why) {
     throw InputError("--set '" + assignment + "': " + why);
   };
@@ -185,8 +183,6 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     node.reset(child);
   }
 }
-
-}  // namespace
 
 Config parse_config(const std::string& text, const std::string& source, const std::string& base_dir,
                     const Overrides& overrides) {

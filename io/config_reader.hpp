@@ -115,6 +115,10 @@ class Reader {
   std::string source_;
 };
 
+/// Sets root[k1]...[kn] = VALUE for one "KEY=VALUE" override (`--set`), creating
+/// missing mappings on the way. Throws InputError naming the assignment.
+void apply_override(YAML::Node& root, const std::string& assignment);
+
 // The ROS keys (config_ros.cpp): `joints` (names, offsets, directions) and `ros`.
 void read_joints(const Reader& r, const YAML::Node& node, Config& c);
 PointBound read_ros(const Reader& r, const YAML::Node& node);

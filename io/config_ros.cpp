@@ -35,13 +35,15 @@ void read_joints(const Reader& r, const YAML::Node& node, Config& c) {
       if (j["offset"]) {
         const double offset = r.number(j["offset"], item + ".offset");
         if (!std::isfinite(offset) || std::abs(offset) > kMaxJointOffset)
-          r.fail(j["offset"], item + ".offset", fmt::format("must be finite and at most {} rad, got {}", kMaxJointOffset, offset));
+          r.fail(j["offset"], item + ".offset",
+                 fmt::format("must be finite and at most {} rad, got {}", kMaxJointOffset, offset));
         c.joint_offset[static_cast<Eigen::Index>(i)] = offset;
       }
       if (j["direction"]) {
         const double direction = r.number(j["direction"], item + ".direction");
         if (direction != 1.0 && direction != -1.0)
-          r.fail(j["direction"], item + ".direction", fmt::format("must be 1 or -1, got {}", direction));
+          r.fail(j["direction"], item + ".direction",
+                 fmt::format("must be 1 or -1, got {}", direction));
         c.joint_direction[static_cast<Eigen::Index>(i)] = direction;
       }
     } else {
@@ -58,8 +60,7 @@ void read_joints(const Reader& r, const YAML::Node& node, Config& c) {
 PointBound read_ros(const Reader& r, const YAML::Node& node) {
   r.require_map(node, "ros");
   r.only_keys(node, "ros", {"max_points", "rate"});
-  if (node["max_points"] && node["rate"])
-    r.fail(node, "ros", "takes max_points or rate, not both");
+  if (node["max_points"] && node["rate"]) r.fail(node, "ros", "takes max_points or rate, not both");
   PointBound b;
   if (node["max_points"]) {
     const int n = r.integer(node["max_points"], "ros.max_points");
@@ -71,7 +72,8 @@ PointBound read_ros(const Reader& r, const YAML::Node& node) {
   if (node["rate"]) {
     const double rate = r.number(node["rate"], "ros.rate");
     if (!(rate > 0.0) || !std::isfinite(rate) || rate > kMaxRosRate)
-      r.fail(node["rate"], "ros.rate", fmt::format("must be in (0, {}] Hz, got {}", kMaxRosRate, rate));
+      r.fail(node["rate"], "ros.rate",
+             fmt::format("must be in (0, {}] Hz, got {}", kMaxRosRate, rate));
     b.rate = rate;
   }
   return b;

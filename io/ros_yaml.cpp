@@ -61,9 +61,8 @@ std::size_t utf8_decode(const std::string& s, std::size_t i, std::uint32_t& cp) 
 
 // YAML's printable set (YAML 1.2, 5.1), less the byte order mark: everything else is escaped.
 bool yaml_printable(std::uint32_t cp) {
-  return cp == 0x09 || (cp >= 0x20 && cp <= 0x7E) || cp == 0x85 ||
-         (cp >= 0xA0 && cp <= 0xD7FF) || (cp >= 0xE000 && cp <= 0xFFFD && cp != 0xFEFF) ||
-         (cp >= 0x10000 && cp <= 0x10FFFF);
+  return cp == 0x09 || (cp >= 0x20 && cp <= 0x7E) || cp == 0x85 || (cp >= 0xA0 && cp <= 0xD7FF) ||
+         (cp >= 0xE000 && cp <= 0xFFFD && cp != 0xFEFF) || (cp >= 0x10000 && cp <= 0x10FFFF);
 }
 
 std::string names_line(const std::array<std::string, 2>& names) {
@@ -78,14 +77,13 @@ std::string points_yaml(const std::vector<TrajectoryPoint>& points, const std::s
   for (const auto& p : points) {
     const std::int64_t sec = p.nanoseconds / 1000000000;
     const std::int64_t nsec = p.nanoseconds % 1000000000;
-    y += fmt::format(
-        "{0}  - positions: [{1}, {2}]\n{0}    velocities: [{3}, {4}]\n"
-        "{0}    accelerations: [{5}, {6}]\n{0}    effort: [{7}, {8}]\n"
-        "{0}    time_from_start: {{sec: {9}, nanosec: {10}}}\n",
-        indent, yaml_float(p.positions[0]), yaml_float(p.positions[1]),
-        yaml_float(p.velocities[0]), yaml_float(p.velocities[1]), yaml_float(p.accelerations[0]),
-        yaml_float(p.accelerations[1]), yaml_float(p.effort[0]), yaml_float(p.effort[1]), sec,
-        nsec);
+    y += fmt::format("{0}  - positions: [{1}, {2}]\n{0}    velocities: [{3}, {4}]\n"
+                     "{0}    accelerations: [{5}, {6}]\n{0}    effort: [{7}, {8}]\n"
+                     "{0}    time_from_start: {{sec: {9}, nanosec: {10}}}\n",
+                     indent, yaml_float(p.positions[0]), yaml_float(p.positions[1]),
+                     yaml_float(p.velocities[0]), yaml_float(p.velocities[1]),
+                     yaml_float(p.accelerations[0]), yaml_float(p.accelerations[1]),
+                     yaml_float(p.effort[0]), yaml_float(p.effort[1]), sec, nsec);
   }
   return y;
 }
@@ -118,8 +116,9 @@ std::string yaml_quoted(const std::string& text, const std::string& item) {
       q += static_cast<char>(cp);
     } else if (cp == 0x09 || !yaml_printable(cp)) {
       // \x, \u and \U name code points; below 0x80 that is the byte itself.
-      q += cp <= 0xFF ? fmt::format("\\x{:02X}", cp)
-                      : (cp <= 0xFFFF ? fmt::format("\\u{:04X}", cp) : fmt::format("\\U{:08X}", cp));
+      q += cp <= 0xFF
+               ? fmt::format("\\x{:02X}", cp)
+               : (cp <= 0xFFFF ? fmt::format("\\u{:04X}", cp) : fmt::format("\\U{:08X}", cp));
     } else {
       q.append(text, i, n);
     }
@@ -136,8 +135,7 @@ std::vector<TrajectoryPoint> to_arm_frame(std::vector<TrajectoryPoint> points,
 std::vector<TrajectoryPoint> to_model_frame(std::vector<TrajectoryPoint> points,
                                             const JointConventions& joints) {
   // phi = direction * (q - offset), direction being +1 or -1.
-  return mapped(std::move(points), joints.direction,
-                -joints.offset.cwiseProduct(joints.direction));
+  return mapped(std::move(points), joints.direction, -joints.offset.cwiseProduct(joints.direction));
 }
 
 std::string joint_trajectory_yaml(const std::vector<TrajectoryPoint>& points,

@@ -111,3 +111,17 @@ if(TARGET twolink_io)
   twolink_add_test(test_ros_output)
   target_link_libraries(test_ros_output PRIVATE twolink_io ${TWOLINK_YAML_TARGET})
 endif()
+
+if(TARGET twolink_io)
+  # The tracking simulation (src/simulation/): integrator checks, saturation, payloads.
+  twolink_add_test(test_simulation)
+  target_link_libraries(test_simulation PRIVATE twolink_io)
+endif()
+
+if(TWOLINK_BUILD_APP)
+  # `twolink check` and `twolink simulate` end to end.
+  twolink_add_test(test_cli_arm)
+  target_link_libraries(test_cli_arm PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_cli_arm PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
+  add_dependencies(test_cli_arm twolink_cli)
+endif()

@@ -29,7 +29,7 @@ constexpr double kLimitSlack = 5e-4;         // +0.05 % over max(1, the plan's o
 constexpr int kCheckSamples = 96;            // per interval: denser than the selector's 24
 
 struct Check {
-  double deviation = 0.0;  // [rad] quintic against the plan
+  double deviation = 0.0;                                     // [rad] quintic against the plan
   double velocity_excess = -1.0, acceleration_excess = -1.0;  // over max(1, plan) - 1
 };
 
@@ -77,9 +77,9 @@ limits: {velocity: [3.0, 5.0], acceleration: [10.0, 20.0]}
 
 std::vector<std::pair<std::string, io::Config>> cases() {
   std::vector<std::pair<std::string, io::Config>> out;
-  for (const char* file : {"data/paper-61.yaml", "docs/own-arm.yaml",
-                           "examples/scara/scara.yaml", "examples/scara/scara-optimal.yaml",
-                           "examples/vertical-lift/vertical-lift.yaml"})
+  for (const char* file :
+       {"data/paper-61.yaml", "docs/own-arm.yaml", "examples/scara/scara.yaml",
+        "examples/scara/scara-optimal.yaml", "examples/vertical-lift/vertical-lift.yaml"})
     for (Method m : {Method::paper, Method::optimal}) {
       io::Config c = example(file);
       c.method.method = m;
@@ -203,10 +203,20 @@ TEST(RosOutput, JointConventionErrorsNameTheItemAndValue) {
 
 TEST(RosOutput, NamesReadBackExactlyWhateverTheyHold) {
   // Issue: a newline read back as a space, a control character made invalid YAML.
-  const std::vector<std::string> names = {
-      "a\nb", "tab\there", std::string("nul\0byte", 8), "quote\"and\\back'slash", "bell\x07",
-      "ümlaut ∑ 🤖", "  spaces  ", "#comment", "- dash", "key: value", "\x7F", "\xC2\x85nel",
-      "\xEF\xBB\xBF" "bom"};
+  const std::vector<std::string> names = {"a\nb",
+                                          "tab\there",
+                                          std::string("nul\0byte", 8),
+                                          "quote\"and\\back'slash",
+                                          "bell\x07",
+                                          "ümlaut ∑ 🤖",
+                                          "  spaces  ",
+                                          "#comment",
+                                          "- dash",
+                                          "key: value",
+                                          "\x7F",
+                                          "\xC2\x85nel",
+                                          "\xEF\xBB\xBF"
+                                          "bom"};
   for (std::size_t i = 0; i + 1 < names.size(); ++i) {
     SCOPED_TRACE(i);
     const std::array<std::string, 2> pair{names[i], names[i + 1]};
@@ -225,7 +235,8 @@ TEST(RosOutput, NamesReadBackExactlyWhateverTheyHold) {
   const io::Config c = io::parse_config(
       std::string(io::paper_example_yaml(61)) + "joints: [\"a\\nb\", \"c\\td\"]\n", "t");
   EXPECT_EQ(c.joints[0], "a\nb");
-  const YAML::Node y = YAML::Load(io::joint_trajectory_yaml(std::vector<io::TrajectoryPoint>{}, c.joints));
+  const YAML::Node y =
+      YAML::Load(io::joint_trajectory_yaml(std::vector<io::TrajectoryPoint>{}, c.joints));
   EXPECT_EQ(y["joint_names"][0].as<std::string>(), "a\nb");
   EXPECT_EQ(y["joint_names"][1].as<std::string>(), "c\td");
 }

@@ -14,6 +14,7 @@
 #include <twolink/profile.hpp>
 #include <twolink/result.hpp>
 #include <twolink/scaling.hpp>
+#include <twolink/simulation.hpp>
 #include <twolink/speed_fit.hpp>
 #include <twolink/spline.hpp>
 #include <twolink/status.hpp>
