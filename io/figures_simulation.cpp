@@ -22,8 +22,8 @@ using figures::q;
 namespace fs = std::filesystem;
 
 std::string context(const SimulationResult& r, const SimulationOptions& o) {
-  return fmt::format("real payload {} kg (planned {} kg), {}, max tip error {} mm", num(o.real_arm.mb),
-                     num(o.planned_arm.mb),
+  return fmt::format("real payload {} kg (planned {} kg), {}, max tip error {} mm",
+                     num(o.real_arm.mb), num(o.planned_arm.mb),
                      o.rate > 0.0 ? fmt::format("{} Hz", num(o.rate)) : std::string("continuous"),
                      figures::fixed(r.max_tip_error * 1e3, 3));
 }
@@ -36,11 +36,12 @@ Figure path_figure(const SimulationResult& r, const std::vector<Vec2>& planned,
   f.data.begin("executed", "y z");
   for (const auto i : figures::thinned(r.samples.size()))
     f.data.row({r.samples[i].tip[0], r.samples[i].tip[1]});
-  f.body = "set title " + q("Tip path, planned and executed\n{/*0.8 " + context(r, o) + "}") +
-           "\nset size ratio -1\nset xlabel \"y [m]\"\nset ylabel \"z [m]\"\n"
-           "set key at screen key_x, graph 1 left top\n"
-           "plot 'simulation_path.dat' index '[planned]' using 1:2 with lines ls 12 title "
-           "\"planned\", \\\n  '' index '[executed]' using 1:2 with lines ls 5 title \"executed\"\n";
+  f.body =
+      "set title " + q("Tip path, planned and executed\n{/*0.8 " + context(r, o) + "}") +
+      "\nset size ratio -1\nset xlabel \"y [m]\"\nset ylabel \"z [m]\"\n"
+      "set key at screen key_x, graph 1 left top\n"
+      "plot 'simulation_path.dat' index '[planned]' using 1:2 with lines ls 12 title "
+      "\"planned\", \\\n  '' index '[executed]' using 1:2 with lines ls 5 title \"executed\"\n";
   return f;
 }
 
@@ -52,8 +53,7 @@ Figure errors_figure(const SimulationResult& r, const SimulationOptions& o) {
     const auto& s = r.samples[i];
     f.data.row({s.t, s.error[0], s.error[1], s.tip_error * 1e3, s.path_distance * 1e3});
   }
-  f.body = "set multiplot layout 2,1 title " +
-           q("Tracking errors\n{/*0.8 " + context(r, o) + "}") +
+  f.body = "set multiplot layout 2,1 title " + q("Tracking errors\n{/*0.8 " + context(r, o) + "}") +
            "\nset key at screen key_x, graph 1 left top\n" + figures::time_axis(o.duration) +
            "unset xlabel\nset ylabel \"plan - executed [rad]\"\n"
            "plot 'simulation_errors.dat' index '[errors]' using 1:2 with lines ls 1 title "
@@ -109,7 +109,8 @@ PlotResult plot_simulation(const fs::path& figures_dir, const SimulationResult& 
     write_text(figures_dir / "style.gp", std::string(figures::style_gp()));
     result.files.push_back("figures/style.gp");
   }
-  for (const Figure& f : {path_figure(r, planned_tip, o), errors_figure(r, o), torques_figure(r, o)})
+  for (const Figure& f :
+       {path_figure(r, planned_tip, o), errors_figure(r, o), torques_figure(r, o)})
     figures::draw(gnuplot, figures_dir, f, result, "figures/");
   return result;
 }

@@ -66,7 +66,8 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
   for (const auto& a : assignments) detail::apply_override(root, a);
   const Reader r("--set");
   r.only_keys(root, "", {"arm", "limits", "speed_limit"});
-  r.only_keys(root["arm"], "arm", {"l1", "l2", "lc1", "lc2", "m1", "m2", "ma", "mb", "I1", "I2", "g"});
+  r.only_keys(root["arm"], "arm",
+              {"l1", "l2", "lc1", "lc2", "m1", "m2", "ma", "mb", "I1", "I2", "g"});
   r.only_keys(root["limits"], "limits", {"velocity", "acceleration", "torque", "position"});
   PlanCheck c;
   ArmParams& a = c.arm;
@@ -123,14 +124,16 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
     }
   }
   if (c.limits.position) {
-    c.position_range = std::array<Vec2, 2>{Vec2(range[0][0], range[1][0]), Vec2(range[0][1], range[1][1])};
+    c.position_range =
+        std::array<Vec2, 2>{Vec2(range[0][0], range[1][0]), Vec2(range[0][1], range[1][1])};
     for (int j = 0; j < 2; ++j) {
       const Vec2 lim_j = (*c.limits.position)[j];
       if (range[0][j] < lim_j[0] || range[1][j] > lim_j[1]) {
         c.position_ok = false;
         c.limits_ok = false;
-        c.exceeded.push_back(fmt::format("position of joint {} ([{:.4f}, {:.4f}] rad, limits [{}, {}])",
-                                         j + 1, range[0][j], range[1][j], lim_j[0], lim_j[1]));
+        c.exceeded.push_back(
+            fmt::format("position of joint {} ([{:.4f}, {:.4f}] rad, limits [{}, {}])", j + 1,
+                        range[0][j], range[1][j], lim_j[0], lim_j[1]));
       }
     }
   }
@@ -138,14 +141,16 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
 }
 
 std::string plan_check_report(const PlannedMotion& m, const PlanCheck& c) {
-  std::string s = fmt::format("twolink check {} ({} plan, {:.4f} s; {} samples of trajectory.csv)\n",
-                              m.dir.string(), to_string(m.method), m.duration, c.samples);
+  std::string s =
+      fmt::format("twolink check {} ({} plan, {:.4f} s; {} samples of trajectory.csv)\n",
+                  m.dir.string(), to_string(m.method), m.duration, c.samples);
   const auto line = [&](const char* what, const Vec2& v, const Vec2& lim, const char* unit) {
     s += fmt::format("  {:<13} joint 1 {:.4f} / {:.4f} {} ({}), joint 2 {:.4f} / {:.4f} {} ({})\n",
                      what, v[0], lim[0], unit, percent(v[0] / lim[0]), v[1], lim[1], unit,
                      percent(v[1] / lim[1]));
   };
-  if (c.arm.mb != m.arm.mb) s += fmt::format("  payload       {} kg (planned {} kg)\n", c.arm.mb, m.arm.mb);
+  if (c.arm.mb != m.arm.mb)
+    s += fmt::format("  payload       {} kg (planned {} kg)\n", c.arm.mb, m.arm.mb);
   line("velocity", c.max_velocity, c.limits.velocity, "rad/s");
   line("acceleration", c.max_acceleration, c.limits.acceleration, "rad/s^2");
   if (c.limits.torque)
@@ -181,10 +186,9 @@ std::string plan_check_json(const PlannedMotion& m, const PlanCheck& c) {
       c.tip_speed_ratio ? json(*c.tip_speed_ratio <= 1.0 + tolerance_of(m.method)) : json(nullptr);
   if (c.torque_ratio) {
     f["torque_ratio"] = pair(*c.torque_ratio);
-    f["torque_limits_ok"] = c.limits_ok || std::none_of(c.exceeded.begin(), c.exceeded.end(),
-                                                         [](const std::string& e) {
-                                                           return e.rfind("torque", 0) == 0;
-                                                         });
+    f["torque_limits_ok"] =
+        c.limits_ok || std::none_of(c.exceeded.begin(), c.exceeded.end(),
+                                    [](const std::string& e) { return e.rfind("torque", 0) == 0; });
   } else {
     f.erase("torque_ratio");
     f.erase("torque_limits_ok");
@@ -192,8 +196,17 @@ std::string plan_check_json(const PlannedMotion& m, const PlanCheck& c) {
   f["limits_ok"] = c.limits_ok;
   const ArmParams& a = c.arm;
   s["check"] = {{"arm",
-                 {{"l1", a.l1}, {"l2", a.l2}, {"lc1", a.lc1}, {"lc2", a.lc2}, {"m1", a.m1},
-                  {"m2", a.m2}, {"ma", a.ma}, {"mb", a.mb}, {"I1", a.I1}, {"I2", a.I2}, {"g", a.g}}},
+                 {{"l1", a.l1},
+                  {"l2", a.l2},
+                  {"lc1", a.lc1},
+                  {"lc2", a.lc2},
+                  {"m1", a.m1},
+                  {"m2", a.m2},
+                  {"ma", a.ma},
+                  {"mb", a.mb},
+                  {"I1", a.I1},
+                  {"I2", a.I2},
+                  {"g", a.g}}},
                 {"samples", c.samples},
                 {"limits_exceeded", c.exceeded}};
   return s.dump(2) + "\n";

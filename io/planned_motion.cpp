@@ -79,7 +79,8 @@ PlannedMotion read_planned_motion(const fs::path& dir) {
   const fs::path summary_file = dir / pf::kSummary.name, plan_file = dir / pf::kPlan.name;
   for (const auto& f : {summary_file, plan_file, dir / pf::kWaypoints.name})
     if (!fs::is_regular_file(f))
-      throw InputError("'" + dir.string() + "' is not a plan folder (written by twolink plan): it has no " +
+      throw InputError("'" + dir.string() +
+                       "' is not a plan folder (written by twolink plan): it has no " +
                        f.filename().string());
   const json summary = read_json(summary_file);
   const json plan = read_json(plan_file);

@@ -48,8 +48,9 @@ SimulationOptions simulation_options(const ArmParams& planned_arm,
                 {"l1", "l2", "lc1", "lc2", "m1", "m2", "ma", "mb", "I1", "I2", "g"});
     ArmParams& a = o.real_arm;
     const std::pair<const char*, double*> fields[] = {
-        {"l1", &a.l1}, {"l2", &a.l2}, {"lc1", &a.lc1}, {"lc2", &a.lc2}, {"m1", &a.m1}, {"m2", &a.m2},
-        {"ma", &a.ma}, {"mb", &a.mb}, {"I1", &a.I1},   {"I2", &a.I2},   {"g", &a.g}};
+        {"l1", &a.l1}, {"l2", &a.l2}, {"lc1", &a.lc1}, {"lc2", &a.lc2},
+        {"m1", &a.m1}, {"m2", &a.m2}, {"ma", &a.ma},   {"mb", &a.mb},
+        {"I1", &a.I1}, {"I2", &a.I2}, {"g", &a.g}};
     for (const auto& [key, target] : fields)
       if (arm[key]) *target = r.number(arm[key], std::string("simulate.arm.") + key);
   }
@@ -75,10 +76,10 @@ SimulationOptions simulation_options(const ArmParams& planned_arm,
 std::string simulation_csv(const SimulationResult& result) {
   std::string csv = std::string(kSimulationCsvHeader) + "\n";
   for (const auto& s : result.samples)
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.t, s.phi[0], s.phi[1],
-                       s.dphi[0], s.dphi[1], s.tau_cmd[0], s.tau_cmd[1], s.tau_applied[0],
-                       s.tau_applied[1], s.tip[0], s.tip[1], s.path_distance, s.error[0],
-                       s.error[1]);
+    csv +=
+        fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.t, s.phi[0], s.phi[1],
+                    s.dphi[0], s.dphi[1], s.tau_cmd[0], s.tau_cmd[1], s.tau_applied[0],
+                    s.tau_applied[1], s.tip[0], s.tip[1], s.path_distance, s.error[0], s.error[1]);
   return csv;
 }
 
@@ -95,8 +96,16 @@ std::string simulation_json(const SimulationResult& result, const SimulationOpti
   j["final_error"] = pair(result.final_error);
   j["final_tip_error"] = result.final_tip_error;
   j["simulate"] = {{"arm",
-                    {{"l1", a.l1}, {"l2", a.l2}, {"lc1", a.lc1}, {"lc2", a.lc2}, {"m1", a.m1},
-                     {"m2", a.m2}, {"ma", a.ma}, {"mb", a.mb}, {"I1", a.I1}, {"I2", a.I2},
+                    {{"l1", a.l1},
+                     {"l2", a.l2},
+                     {"lc1", a.lc1},
+                     {"lc2", a.lc2},
+                     {"m1", a.m1},
+                     {"m2", a.m2},
+                     {"ma", a.ma},
+                     {"mb", a.mb},
+                     {"I1", a.I1},
+                     {"I2", a.I2},
                      {"g", a.g}}},
                    {"rate", o.rate},
                    {"kp", pair(o.gains.kp)},

@@ -98,6 +98,8 @@ void bind_config(py::module_& m);
 // Status, the result pieces (bind_result_pieces.cpp) and Result (bind_result.cpp).
 void bind_result(py::module_& m);
 void bind_result_pieces(py::module_& m);  // called by bind_result
+// The dynamics functions and Result.simulate (bind_arm.cpp), after bind_result.
+void bind_arm(py::module_& m);
 // plan, plan_many and the JointTrajectory check (bind_io.cpp).
 void bind_planning(py::module_& m);
 

@@ -18,5 +18,6 @@ PYBIND11_MODULE(_twolink, m) {
   twolink::python::bind_problem(m);
   twolink::python::bind_config(m);
   twolink::python::bind_result(m);
+  twolink::python::bind_arm(m);
   twolink::python::bind_planning(m);
 }

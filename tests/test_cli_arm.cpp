@@ -45,9 +45,8 @@ TEST_F(Cli, SimulateWritesItsFilesBesideThePlanOrIntoAFolder) {
   const Result r = run({"simulate", dir, "--set", "arm.mb=3", "--set", "simulate.rate=500"});
   ASSERT_EQ(r.code, 0) << r.err;
   const Csv csv = read_csv(out() / "simulation.csv");
-  EXPECT_EQ(csv.header,
-            "t,phi1,phi2,dphi1,dphi2,tau1_cmd,tau2_cmd,tau1_applied,tau2_applied,y,z,"
-            "path_distance,e1,e2");
+  EXPECT_EQ(csv.header, "t,phi1,phi2,dphi1,dphi2,tau1_cmd,tau2_cmd,tau1_applied,tau2_applied,y,z,"
+                        "path_distance,e1,e2");
   const json s = read_json(out() / "simulation.json");
   EXPECT_EQ(s["simulate"]["arm"]["mb"].get<double>(), 3.0);
   EXPECT_EQ(s["simulate"]["rate"].get<double>(), 500.0);
@@ -59,8 +58,8 @@ TEST_F(Cli, SimulateWritesItsFilesBesideThePlanOrIntoAFolder) {
   const auto other = (out().parent_path() / "sim").string();
   EXPECT_EQ(run({"simulate", dir, "-o", other}).code, 0);
   EXPECT_TRUE(std::filesystem::exists(other + "/simulation.json"));
-  const Result bad = run({"simulate", dir, "--set", "bandwidth=30", "--set", "kp=[1, 1]",
-                          "-o", other + "2"});
+  const Result bad =
+      run({"simulate", dir, "--set", "bandwidth=30", "--set", "kp=[1, 1]", "-o", other + "2"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_TRUE(contains(bad.err, "takes bandwidth or kp and kd, not both")) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(other + "2"));

@@ -59,8 +59,8 @@ TEST_F(Simulation, ContinuousControllerWithThePlannedArmTracksExactly) {
 
 TEST_F(Simulation, OneKilohertzControllerWithThePlannedArmStaysWithinATenthOfAMillimetre) {
   const SimulationResult s = simulate(reference_of(result()), options_for(result(), 1000.0));
-  std::printf("  1 kHz: max tip error %.2e m, path distance %.2e m, %zu cycles\n",
-              s.max_tip_error, s.max_path_distance, s.cycles);
+  std::printf("  1 kHz: max tip error %.2e m, path distance %.2e m, %zu cycles\n", s.max_tip_error,
+              s.max_path_distance, s.cycles);
   EXPECT_LT(s.max_tip_error, 1e-4);
   EXPECT_LE(s.max_path_distance, s.max_tip_error + 1e-15);
   EXPECT_EQ(s.cycles, sample_times(result().duration, 1000.0).size());
@@ -141,7 +141,9 @@ TEST(SimulationInput, InvalidOptionsNameTheItem) {
   o.gains.kd[1] = -2.0;
   EXPECT_THAT(test::input_error_message([&] { simulate(reference_of(r), o); }),
               ::testing::HasSubstr("simulate.kd[1] must be finite and >= 0"));
-  EXPECT_THAT(test::input_error_message([&] { critically_damped_gains(r.problem.arm, {0, 1}, 0); }),
+  EXPECT_THAT(test::input_error_message([&] {
+                critically_damped_gains(r.problem.arm, {0, 1}, 0);
+              }),
               ::testing::HasSubstr("simulate.bandwidth must be positive"));
 }
 

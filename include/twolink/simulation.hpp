@@ -29,12 +29,12 @@ struct ControllerGains {
 ControllerGains critically_damped_gains(const ArmParams& arm, const Vec2& phi, double bandwidth);
 
 struct SimulationOptions {
-  ArmParams real_arm;       // the arm that moves
-  ArmParams planned_arm;    // the arm of the feed-forward (the plan's)
-  double duration = 0.0;    // [s] simulated from 0 to this
-  double rate = 1000.0;     // [Hz] controller rate, zero-order hold; 0: continuous
-  ControllerGains gains;    // PD on plan - measured
-  bool feedforward = true;  // inverse dynamics of planned_arm along the reference
+  ArmParams real_arm;                // the arm that moves
+  ArmParams planned_arm;             // the arm of the feed-forward (the plan's)
+  double duration = 0.0;             // [s] simulated from 0 to this
+  double rate = 1000.0;              // [Hz] controller rate, zero-order hold; 0: continuous
+  ControllerGains gains;             // PD on plan - measured
+  bool feedforward = true;           // inverse dynamics of planned_arm along the reference
   double encoder_resolution = 0.0;   // [rad] position quantisation (0: none)
   std::optional<Vec2> torque_limit;  // [N m] commanded torques saturate here
   /// Samples written: every controller cycle; continuous: at this rate [Hz].
@@ -45,22 +45,22 @@ struct SimulationOptions {
 };
 
 struct SimulationSample {
-  double t = 0.0;                  // [s]
-  Vec2 phi = Vec2::Zero();         // [rad] executed
-  Vec2 dphi = Vec2::Zero();        // [rad/s]
-  Vec2 tau_cmd = Vec2::Zero();     // [N m] commanded by the controller
-  Vec2 tau_applied = Vec2::Zero(); // [N m] after saturation
-  Vec2 tip = Vec2::Zero();         // (y, z) [m] executed
-  double tip_error = 0.0;          // [m] from the planned tip at the same time
-  double path_distance = 0.0;      // [m] from the planned tip path (nearest point)
-  Vec2 error = Vec2::Zero();       // [rad] plan - executed
-  bool saturated = false;          // a commanded torque beyond its limit
+  double t = 0.0;                   // [s]
+  Vec2 phi = Vec2::Zero();          // [rad] executed
+  Vec2 dphi = Vec2::Zero();         // [rad/s]
+  Vec2 tau_cmd = Vec2::Zero();      // [N m] commanded by the controller
+  Vec2 tau_applied = Vec2::Zero();  // [N m] after saturation
+  Vec2 tip = Vec2::Zero();          // (y, z) [m] executed
+  double tip_error = 0.0;           // [m] from the planned tip at the same time
+  double path_distance = 0.0;       // [m] from the planned tip path (nearest point)
+  Vec2 error = Vec2::Zero();        // [rad] plan - executed
+  bool saturated = false;           // a commanded torque beyond its limit
 };
 
 struct SimulationResult {
   std::vector<SimulationSample> samples;
-  double max_tip_error = 0.0;      // [m] same-time distance from the planned tip
-  double max_path_distance = 0.0;  // [m] distance from the planned tip path
+  double max_tip_error = 0.0;           // [m] same-time distance from the planned tip
+  double max_path_distance = 0.0;       // [m] distance from the planned tip path
   Vec2 max_joint_error = Vec2::Zero();  // [rad] max |plan - executed| per joint
   std::size_t saturated_cycles = 0;     // cycles (continuous: samples) with a saturated torque
   std::size_t cycles = 0;               // controller cycles (continuous: samples)

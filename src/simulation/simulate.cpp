@@ -41,9 +41,9 @@ void validate(const SimulationOptions& o) {
   validate(o.planned_arm);
   check(std::isfinite(o.duration) && o.duration > 0.0,
         "simulate: the duration must be positive, got " + std::to_string(o.duration));
-  check(std::isfinite(o.rate) && o.rate >= 0.0 && o.rate <= kMaxRate,
-        "simulate.rate must be 0 (continuous) or a rate up to 1e6 Hz, got " +
-            std::to_string(o.rate));
+  check(
+      std::isfinite(o.rate) && o.rate >= 0.0 && o.rate <= kMaxRate,
+      "simulate.rate must be 0 (continuous) or a rate up to 1e6 Hz, got " + std::to_string(o.rate));
   check(std::isfinite(o.continuous_output_rate) && o.continuous_output_rate > 0.0 &&
             o.continuous_output_rate <= kMaxRate,
         "simulate: the output rate must be in (0, 1e6] Hz");
@@ -119,7 +119,8 @@ struct TipPath {
 
 ControllerGains critically_damped_gains(const ArmParams& arm, const Vec2& phi, double bandwidth) {
   if (!std::isfinite(bandwidth) || !(bandwidth > 0.0))
-    throw InputError("simulate.bandwidth must be positive [rad/s], got " + std::to_string(bandwidth));
+    throw InputError("simulate.bandwidth must be positive [rad/s], got " +
+                     std::to_string(bandwidth));
   const Vec2 m = mass_matrix(arm, phi).diagonal();
   return {m * bandwidth * bandwidth, 2.0 * m * bandwidth};
 }
@@ -158,7 +159,8 @@ SimulationResult simulate(const Reference& reference, const SimulationOptions& o
     out.samples.push_back(r);
   };
 
-  auto stepper = odeint::make_controlled(o.tolerance, o.tolerance, odeint::runge_kutta_dopri5<Ode>());
+  auto stepper =
+      odeint::make_controlled(o.tolerance, o.tolerance, odeint::runge_kutta_dopri5<Ode>());
   if (o.rate > 0.0) {
     // Zero-order hold: each cycle measures, commands, and holds its torque until the
     // next; integrate_adaptive ends each cycle exactly at the next sample time.

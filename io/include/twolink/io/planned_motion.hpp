@@ -20,11 +20,11 @@ namespace twolink::io {
 struct PlannedMotion {
   std::filesystem::path dir;
   Method method = Method::paper;
-  ArmParams arm;                     // as planned
-  JointLimits limits;                // as planned (torque, jerk, position when given)
+  ArmParams arm;                      // as planned
+  JointLimits limits;                 // as planned (torque, jerk, position when given)
   std::optional<double> speed_limit;  // [m/s]
   std::optional<std::array<double, 2>> payload_range;  // [kg] arm.mb range, when planned so
-  double duration = 0.0;             // [s]
+  double duration = 0.0;                               // [s]
   JointConventions joints;
   std::vector<TrajectoryPoint> points;  // model frame
 
