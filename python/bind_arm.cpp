@@ -60,10 +60,12 @@ std::string yaml_value(const py::handle& v) {
     return py::repr(py::float_(v.cast<double>())).cast<std::string>();
   if (py::isinstance<py::sequence>(v) && !py::isinstance<py::str>(v)) {
     std::string s = "[";
-    for (const auto& item : v.cast<py::sequence>()) s += (s.size() > 1 ? ", " : "") + yaml_value(item);
+    for (const auto& item : v.cast<py::sequence>())
+      s += (s.size() > 1 ? ", " : "") + yaml_value(item);
     return s + "]";
   }
-  throw InputError("simulate: " + py::repr(v).cast<std::string>() + " is not a number, bool or list");
+  throw InputError("simulate: " + py::repr(v).cast<std::string>() +
+                   " is not a number, bool or list");
 }
 
 py::dict simulate_result(const PyResult& p, const py::kwargs& kwargs) {
@@ -76,9 +78,17 @@ py::dict simulate_result(const PyResult& p, const py::kwargs& kwargs) {
         sets.push_back("arm." + ak.cast<std::string>() + "=" + yaml_value(av));
     } else if (k == "arm" && py::isinstance<ArmParams>(value)) {
       const auto a = value.cast<ArmParams>();
-      for (const auto& [name, x] : {std::pair{"l1", a.l1}, {"l2", a.l2}, {"lc1", a.lc1},
-                                    {"lc2", a.lc2}, {"m1", a.m1}, {"m2", a.m2}, {"ma", a.ma},
-                                    {"mb", a.mb}, {"I1", a.I1}, {"I2", a.I2}, {"g", a.g}})
+      for (const auto& [name, x] : {std::pair{"l1", a.l1},
+                                    {"l2", a.l2},
+                                    {"lc1", a.lc1},
+                                    {"lc2", a.lc2},
+                                    {"m1", a.m1},
+                                    {"m2", a.m2},
+                                    {"ma", a.ma},
+                                    {"mb", a.mb},
+                                    {"I1", a.I1},
+                                    {"I2", a.I2},
+                                    {"g", a.g}})
         sets.push_back(std::string("arm.") + name + "=" + yaml_value(py::float_(x)));
     } else {
       sets.push_back(k + "=" + yaml_value(value));
@@ -128,9 +138,10 @@ void bind_arm(py::module_& m) {
   m.def(
       "inverse_dynamics",
       [](const ArmParams& arm, const Array& phi, const Array& dphi, const Array& ddphi) {
-        return rowwise(phi, dphi, ddphi, id_names, [&](const Vec2& a, const Vec2& b, const Vec2& c) {
-          return inverse_dynamics(arm, a, b, c);
-        });
+        return rowwise(phi, dphi, ddphi, id_names,
+                       [&](const Vec2& a, const Vec2& b, const Vec2& c) {
+                         return inverse_dynamics(arm, a, b, c);
+                       });
       },
       arg("arm"), arg("phi"), arg("dphi"), arg("ddphi"),
       "Joint torques tau = M(phi) phi'' + Q(phi, phi') [N m]; (2,) or (n, 2) arrays in and out.");
@@ -148,7 +159,8 @@ void bind_arm(py::module_& m) {
       [](const ArmParams& arm, const Array& phi) {
         const Rows r = rows(phi, "phi");
         if (r.single) return py::array_t<double>(py::cast(Mat2(mass_matrix(arm, r.v[0]))));
-        py::array_t<double> out({static_cast<py::ssize_t>(r.v.size()), py::ssize_t{2}, py::ssize_t{2}});
+        py::array_t<double> out(
+            {static_cast<py::ssize_t>(r.v.size()), py::ssize_t{2}, py::ssize_t{2}});
         auto u = out.mutable_unchecked<3>();
         for (std::size_t i = 0; i < r.v.size(); ++i) {
           const Mat2 mm = mass_matrix(arm, r.v[i]);

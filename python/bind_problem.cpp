@@ -8,7 +8,8 @@ void bind_problem(py::module_& m) {
   py::enum_<Elbow>(m, "Elbow",
                    "Which inverse-kinematics branch: positive (phi2 in [0, pi]) or negative.")
       .value("positive", Elbow::positive)
-      .value("negative", Elbow::negative);
+      .value("negative", Elbow::negative)
+      .value("automatic", Elbow::automatic);
   py::enum_<Method>(m, "Method",
                     "The planner: paper (two-phase time scaling) or optimal (TOPP-RA).")
       .value("paper", Method::paper)
@@ -22,7 +23,8 @@ void bind_problem(py::module_& m) {
       .value("ok", StatusCode::ok)
       .value("invalid_input", StatusCode::invalid_input)
       .value("limits_exceeded", StatusCode::limits_exceeded)
-      .value("infeasible", StatusCode::infeasible);
+      .value("infeasible", StatusCode::infeasible)
+      .value("not_converged", StatusCode::not_converged);
 
   // --- Problem ------------------------------------------------------------------
   py::class_<ArmParams> arm(

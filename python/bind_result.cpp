@@ -318,10 +318,15 @@ void bind_result(py::module_& m) {
           [](const PyResult& p, const std::string& dir, std::optional<double> rate) {
             require_planned(p);
             const double r = rate.value_or(p.rate);
-            io::write_plan_files(dir, p.r, sample(p.r, r), r, ros_of(p));
+            // The CLI's folder rules: created with its parents, refused unless empty or
+            // twolink's own, written whole into a temporary folder and swapped in.
+            io::write_directory_atomically(dir, [&](const std::filesystem::path& d) {
+              io::write_plan_files(d, p.r, sample(p.r, r), r, ros_of(p));
+            });
           },
           arg("dir"), arg("rate") = py::none(),
-          "Writes the plan folder's files into an existing folder `dir`.")
+          "Writes the plan folder `dir` with the CLI's folder rules (created with its parents; "
+          "an existing folder is replaced only when empty or twolink's; atomic).")
       .def("__repr__", [](const PyResult& p) {
         std::ostringstream s;
         s << "<twolink.Result " << to_string(p.r.method) << " " << p.r.status.name()

@@ -4,6 +4,7 @@
 // definition uses it as a default argument or return type.
 #pragma once
 
+#include <twolink/io/atomic_dir.hpp>
 #include <twolink/io/config.hpp>
 #include <twolink/io/joint_trajectory.hpp>
 #include <twolink/io/paper_example.hpp>
@@ -93,6 +94,8 @@ inline std::string vec2_repr(const Vec2& v) {
 
 // Enumerations, Problem and its pieces, method options (bind_problem.cpp).
 void bind_problem(py::module_& m);
+// Geometric paths and the task keys beyond the paper's (bind_task.cpp), after bind_problem.
+void bind_task(py::module_& m);
 // Output options, Config and the configuration readers (bind_io.cpp).
 void bind_config(py::module_& m);
 // Status, the result pieces (bind_result_pieces.cpp) and Result (bind_result.cpp).

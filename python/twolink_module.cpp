@@ -16,6 +16,7 @@ PYBIND11_MODULE(_twolink, m) {
   py::register_exception<twolink::InputError>(m, "InputError", PyExc_ValueError);
 
   twolink::python::bind_problem(m);
+  twolink::python::bind_task(m);
   twolink::python::bind_config(m);
   twolink::python::bind_result(m);
   twolink::python::bind_arm(m);

@@ -22,6 +22,7 @@ from ._twolink import (  # noqa: F401
     ArmParams,
     Config,
     Elbow,
+    GeometricPath,
     InputError,
     JointLimits,
     KnotSpeedError,
@@ -65,7 +66,7 @@ from ._twolink import (  # noqa: F401
 from ._twolink import _load_config_file
 
 __all__ = [
-    "ArmParams", "Config", "Elbow", "InputError", "JointLimits", "KnotSpeedError",
+    "ArmParams", "Config", "Elbow", "GeometricPath", "InputError", "JointLimits", "KnotSpeedError",
     "LimitChecks", "LinearScaling", "LinearScalingVariant", "Maxima", "Method",
     "MethodOptions", "OptimalDetails", "OptimalOptions", "OutputOptions", "PaperDetails",
     "PaperOptions", "PointBound", "Problem", "ProfileShortfall", "Result", "SpeedFitIteration",
@@ -73,7 +74,7 @@ __all__ = [
     "TimeLaw", "TrajectoryPeaks", "forward_dynamics", "inverse_dynamics",
     "joint_trajectory_points_check", "load_config", "mass_matrix",
     "paper_arm", "paper_example", "paper_example_yaml", "paper_limits", "paper_problem",
-    "parse_config", "plan", "plan_many", "__version__",
+    "parse_config", "plan", "plan_many", "sweep", "__version__",
 ]
 
 
@@ -98,3 +99,6 @@ def load_config(path_or_text):
     if _os.path.isfile(path_or_text) or _looks_like_path(path_or_text):
         return _load_config_file(path_or_text)
     return parse_config(path_or_text, "<text>", ".")
+
+# twolink.sweep(base, axes): the module is callable (twolink/sweep.py).
+from . import sweep  # noqa: E402,F401

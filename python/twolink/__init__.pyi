@@ -17,6 +17,7 @@ class InputError(ValueError):
 class Elbow(enum.Enum):
     positive = 0
     negative = 1
+    automatic = 2
 
 class Method(enum.Enum):
     paper = 0
@@ -31,6 +32,7 @@ class StatusCode(enum.Enum):
     invalid_input = 1
     limits_exceeded = 2
     infeasible = 3
+    not_converged = 4
 
 class ArmParams:
     l1: float
@@ -53,6 +55,8 @@ class JointLimits:
     velocity: Array
     acceleration: Array
     torque: Optional[Array]
+    jerk: Optional[Array]                       # [rad/s^3]
+    position: Optional[Tuple[Array, Array]]     # [rad] ([lo1, hi1], [lo2, hi2])
     @overload
     def __init__(self) -> None: ...
     @overload
@@ -69,12 +73,23 @@ class SpeedProfile:
     def __init__(self, breakpoints: Sequence[Tuple[int, float]]) -> None: ...
     def copy(self) -> SpeedProfile: ...
 
+class GeometricPath:
+    @staticmethod
+    def from_segments(start: Vec2Like, segments: Sequence[Dict[str, Dict[str, Any]]]) -> GeometricPath: ...
+    def length(self) -> float: ...
+    knots: Array
+    def copy(self) -> GeometricPath: ...
+
 class Problem:
     arm: ArmParams
     elbow: Elbow
     knots: Array  # (N, 2), a copy
     limits: JointLimits
     profile: Optional[SpeedProfile]
+    geometry: Optional[GeometricPath]           # setting one sets knots
+    tolerance: Optional[float]                  # [m]
+    speed_limit: Optional[float]                # [m/s]
+    arc_length_profile: Optional[List[Tuple[float, float]]]  # [(m, m/s), ...]
     @overload
     def __init__(self) -> None: ...
     @overload
@@ -311,3 +326,6 @@ def inverse_dynamics(arm: ArmParams, phi: npt.ArrayLike, dphi: npt.ArrayLike,
 def forward_dynamics(arm: ArmParams, phi: npt.ArrayLike, dphi: npt.ArrayLike,
                      tau: npt.ArrayLike) -> np.ndarray: ...
 def mass_matrix(arm: ArmParams, phi: npt.ArrayLike) -> np.ndarray: ...
+
+def sweep(base: Union[str, os.PathLike, Config], axes: Dict[str, Sequence[Any]],
+          threads: Optional[int] = None) -> List[Dict[str, Any]]: ...

@@ -9,9 +9,15 @@ numbers, not twolink objects; every worker builds its configurations itself.
     designs = sw.grid(payloads=[0, 2, 4], lengths1=[1.6, 1.8], lengths2=[1.6, 1.8])
     rows = sw.run_local(designs)                  # plan_many, all cores
     rows = sw.run_dask(designs, client)           # the same on a cluster
+
+Any configuration over any keys: `twolink.sweep(base, {"arm.mb": [...], "arm.l1": [...]})`
+(the module itself is callable; `sweep.sweep` is the same function).
 """
 
 import itertools
+import os
+import sys
+import types
 
 import twolink
 
@@ -88,3 +94,81 @@ def write_csv(rows, path):
         w.writerow(COLUMNS)
         for r in rows:
             w.writerow(["" if v is None else (repr(v) if isinstance(v, float) else v) for v in r])
+
+
+def _configs(base, keys, designs):
+    """One configuration per design. `base` is a path or YAML text: each design is
+    applied as the CLI's `--set KEY=VALUE` (any YAML key). `base` a Config: each
+    dotted key is an attribute path from config.problem (arm.mb, limits.torque,
+    speed_limit, tolerance, ...) or from the config itself (method.method, output.rate)."""
+    if isinstance(base, (str, os.PathLike)):
+        text = str(base)
+        is_path = twolink._looks_like_path(text) or os.path.isfile(text)
+        out = []
+        for d in designs:
+            sets = [f"{k}={_yaml(v)}" for k, v in zip(keys, d)]
+            if is_path:
+                out.append(twolink._load_config_file(text, sets))
+            else:
+                out.append(twolink.parse_config(text, "<sweep>", ".", sets))
+        return out
+    out = []
+    for d in designs:
+        c = base.copy()
+        for k, v in zip(keys, d):
+            parts = k.split(".")
+            for root in (c.problem, c):
+                obj = root
+                try:
+                    for p in parts[:-1]:
+                        obj = getattr(obj, p)
+                    getattr(obj, parts[-1])
+                except AttributeError:
+                    continue
+                setattr(obj, parts[-1], v)
+                break
+            else:
+                raise twolink.InputError(f"sweep: '{k}' is neither an attribute of the problem nor of "
+                                         "the configuration")
+        out.append(c)
+    return out
+
+
+def _yaml(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_yaml(x) for x in v) + "]"
+    if isinstance(v, (int, float)):
+        return repr(float(v))
+    return str(v)
+
+
+def sweep(base, axes, threads=None):
+    """Plans `base` (a configuration file, YAML text or a Config) over every
+    combination of `axes` ({"arm.mb": [0, 2, 4], "arm.l1": [1.4, 1.6]}) with
+    plan_many; returns one dict a design: its values by key, status (name),
+    duration [s] (None where nothing was planned), max_torque [N m, 2] (None
+    likewise), limits_ok and the Result itself."""
+    keys = list(axes)
+    designs = list(itertools.product(*(list(axes[k]) for k in keys)))
+    results = twolink.plan_many(_configs(base, keys, designs), threads=threads, errors="status")
+    rows = []
+    for d, r in zip(designs, results):
+        planned = r.status.code != twolink.StatusCode.invalid_input and r.duration > 0.0
+        row = dict(zip(keys, d))
+        row.update(status=r.status.name, duration=r.duration if planned else None,
+                   max_torque=[float(x) for x in r.max_torque()] if planned else None,
+                   limits_ok=bool(r.limits_ok) if planned else False, result=r)
+        rows.append(row)
+    return rows
+
+
+class _CallableModule(types.ModuleType):
+    """twolink.sweep(base, axes) calls sweep(); the module's other names stay."""
+
+    def __call__(self, base, axes, threads=None):
+        return sweep(base, axes, threads=threads)
+
+
+sys.modules[__name__].__class__ = _CallableModule
