@@ -15,7 +15,6 @@ namespace twolink::io {
 
 namespace {
 
-using figures::Data;
 using figures::Figure;
 using figures::num;
 using figures::q;

@@ -210,7 +210,7 @@ std::string iterations_csv(const PaperDetails& d) {
 SelectedPoints write_plan_files(const std::filesystem::path& dir, const Result& r,
                                 const std::vector<Sample>& samples, double rate,
                                 const RosOutput& ros) {
-  const SelectedPoints points = select_points(r, ros.bound);
+  SelectedPoints points = select_points(r, ros.bound);
   write_text(dir / pf::kSummary.name, summary_json(r, samples, rate, &points, ros.joints));
   write_text(dir / pf::kTrajectory.name, trajectory_csv(samples));
   write_text(dir / pf::kKnots.name, knots_csv(r));
