@@ -1,5 +1,7 @@
 // The `twolink` command-line tool: subcommands only, no maths.
-//   twolink plan CONFIG.yaml -o DIR    plan and write the plan folder
+//   twolink plan CONFIG.yaml -o DIR    plan and write the plan folder (--ros, --ros-goal)
+//   twolink simulate DIR [--set K=V]   the plan on the real arm under a joint controller
+//   twolink check DIR [--set K=V]      the plan against changed arm parameters or limits
 //   twolink paper [-o DIR]             the paper's example, N = 61 and 121
 //   twolink view DIR [-o FILE]         the plan folder's interactive page, viewer.html
 // Exit codes: 0 success, 2 invalid input, 3 a plan that exceeds a limit (written),
@@ -15,7 +17,9 @@
 #include <twolink/io/plan_folder.hpp>
 #include <twolink/io/plan_writer.hpp>
 #include <twolink/io/viewer.hpp>
+#include "arm_commands.hpp"
 #include "report.hpp"
+#include "report_arm.hpp"
 
 #include <twolink/twolink.hpp>
 
@@ -65,6 +69,7 @@ struct PlanCommand {
   bool ros = false;                    // also joint_trajectory.yaml
   bool view = false;                   // also viewer.html
   bool overwrite = false;              // replace the folder whatever it holds
+  bool ros_goal = false;               // also follow_joint_trajectory_goal.yaml
 };
 
 // The flags are checked here, not by CLI11, so their messages read like the
@@ -103,13 +108,17 @@ int run_plan(const PlanCommand& cmd) {
     return exit_code(result.status);
   }
   const auto samples = sample(result, config.output.rate);
+  const io::RosOutput ros = config.ros_output();
   if (cmd.json) {  // the summary alone, for sweeps and scripts
-    std::fputs(io::summary_json(result, samples, config.output.rate).c_str(), stdout);
+    const io::SelectedPoints points = io::select_points(result, ros.bound);
+    std::fputs(io::summary_json(result, samples, config.output.rate, &points, ros.joints).c_str(),
+               stdout);
     if (!cmd.output.empty())
       io::write_directory_atomically(
           cmd.output,
           [&](const std::filesystem::path& dir) {
-            io::write_plan_files(dir, result, samples, config.output.rate);
+            io::write_plan_files(dir, result, samples, config.output.rate, ros);
+            io::write_ros_files(dir, result, ros, cmd.ros, cmd.ros_goal);
             io::keep_figure_style(cmd.output, dir);
           },
           cmd.overwrite);
@@ -119,13 +128,15 @@ int run_plan(const PlanCommand& cmd) {
     return exit_code(result.status);
   }
   std::vector<std::string> written;
+  io::SelectedPoints points;
   io::write_directory_atomically(
       cmd.output,
       [&](const std::filesystem::path& dir) {
-        written = io::write_plan_files(dir, result, samples, config.output.rate);
-        if (cmd.ros)
-          io::write_text(dir / io::plan_folder::kJointTrajectory.name,
-                         io::joint_trajectory_yaml(result, config.joints));
+        const io::WrittenPlan plan_files =
+            io::write_plan_files(dir, result, samples, config.output.rate, ros);
+        written = plan_files.files;
+        points = plan_files.points;
+        io::write_ros_files(dir, result, ros, cmd.ros, cmd.ros_goal);
         io::keep_figure_style(cmd.output, dir);  // an edited style survives the re-plan
         if (cmd.plot) io::plot_plan_folder(dir);
         // Named after the folder it becomes, not the temporary it is written in.
@@ -139,6 +150,8 @@ int run_plan(const PlanCommand& cmd) {
     for (const auto& f : written) files += (files.empty() ? "" : ",") + f;
     if (cmd.ros) files += "," + std::string(io::plan_folder::kJointTrajectory.name);
     if (cmd.view) files += "," + std::string(io::plan_folder::kViewer.name);
+    if (cmd.ros_goal) files += "," + std::string(io::plan_folder::kRosGoal.name);
+    app::print_ros_points(stdout, points, ros.bound);
     std::printf("  wrote %s/{%s}%s\n", cmd.output.c_str(), files.c_str(),
                 cmd.plot ? " and figures/" : "");
   }
@@ -250,6 +263,9 @@ int main(int argc, char** argv) {
   plan->add_flag(
       "--ros", plan_cmd.ros,
       "Also write OUTPUT/joint_trajectory.yaml (ROS 2 trajectory_msgs/msg/JointTrajectory)");
+  plan->add_flag("--ros-goal", plan_cmd.ros_goal,
+                 "Also write OUTPUT/follow_joint_trajectory_goal.yaml (ROS 2 "
+                 "control_msgs/action/FollowJointTrajectory goal)");
   plan->add_flag("--plot", plan_cmd.plot,
                  "Also draw the figures into OUTPUT/figures (needs gnuplot-nox)");
   plan->add_flag("--view", plan_cmd.view,
@@ -271,6 +287,30 @@ int main(int argc, char** argv) {
       "view", "Write DIR/viewer.html: one self-contained page that plays the plan in a browser");
   view->add_option("dir", view_dir, "Plan folder written by twolink plan")->required();
   view->add_option("-o,--output", view_output, "Write the page here instead of DIR/viewer.html");
+
+  app::SimulateCommand sim_cmd;
+  auto* sim = app.add_subcommand(
+      "simulate", "Simulate a plan folder's motion on the real arm under a joint controller");
+  sim->add_option("dir", sim_cmd.dir, "Plan folder written by twolink plan")->required();
+  sim->add_option("--set", sim_cmd.overrides,
+                  "KEY=VALUE of the simulate: keys (arm.mb=3, rate=1000, bandwidth=30, kp=[..], "
+                  "kd=[..], feedforward=false, encoder_resolution=1e-4); repeatable")
+      ->allow_extra_args(false);
+  sim->add_option("-o,--output", sim_cmd.output,
+                  "Write simulation.csv, simulation.json (and figures/) here instead of into DIR");
+  sim->add_flag("--plot", sim_cmd.plot, "Also draw the figures (needs gnuplot-nox)");
+
+  app::CheckCommand check_cmd;
+  auto* check = app.add_subcommand(
+      "check",
+      "Re-evaluate a plan folder against changed arm parameters or limits (no replanning)");
+  check->add_option("dir", check_cmd.dir, "Plan folder written by twolink plan")->required();
+  check
+      ->add_option("--set", check_cmd.overrides,
+                   "KEY=VALUE: arm.*, limits.* or speed_limit changed (e.g. arm.mb=4); repeatable")
+      ->allow_extra_args(false);
+  check->add_flag("--json", check_cmd.json,
+                  "Print summary.json with the re-evaluated maxima in final");
 
   std::string paper_output;
   auto* paper = app.add_subcommand("paper", "Run the paper's example (N = 61 and 121, built in)");
@@ -296,6 +336,8 @@ int main(int argc, char** argv) {
     if (plan->parsed()) return run_plan(plan_cmd);
     if (plot->parsed()) return run_plot(plot_dir, plot_overwrite);
     if (view->parsed()) return run_view(view_dir, view_output);
+    if (sim->parsed()) return app::run_simulate(sim_cmd);
+    if (check->parsed()) return app::run_check(check_cmd);
     return run_paper(paper_output, paper_no_plot, paper_overwrite);
   } catch (const twolink::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

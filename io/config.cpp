@@ -203,13 +203,10 @@ std::string printable(const std::string& text) {
   return out;
 }
 
-
 }  // namespace
 
-namespace {
-
 // Sets root[k1][k2]...[kn] = VALUE for one "KEY=VALUE" override.
-void apply_override(YAML::Node& root, const std::string& assignment) {
+void detail::apply_override(YAML::Node& root, const std::string& assignment) {
   const auto fail = [&](const std::string& why) {
     throw InputError("--set '" + printable(assignment) + "': " + why);
   };
@@ -259,20 +256,6 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   }
 }
 
-// `joints: [name1, name2]`: two distinct, non-empty names.
-std::array<std::string, 2> read_joints(const Reader& r, const YAML::Node& node) {
-  if (!node.IsSequence() || node.size() != 2)
-    r.fail(node, "joints", "must be a list of 2 joint names");
-  std::array<std::string, 2> names{r.text(node[0], "joints[0]"), r.text(node[1], "joints[1]")};
-  for (std::size_t i = 0; i < 2; ++i)
-    if (names[i].empty()) r.fail(node[i], "joints[" + std::to_string(i) + "]", "must not be empty");
-  if (names[0] == names[1])
-    r.fail(node, "joints", "must be two different names, got '" + names[0] + "' twice");
-  return names;
-}
-
-}  // namespace
-
 Config parse_config(const std::string& text, const std::string& source, const std::string& base_dir,
                     const Overrides& overrides) {
   // A UTF-8 byte order mark before the first key is no part of the YAML.
@@ -306,8 +289,8 @@ Config parse_config(const std::string& text, const std::string& source, const st
   if (!root.IsMap()) r.fail(root, "the configuration", "must be a mapping of keys to values");
   for (const auto& assignment : overrides) apply_override(root, assignment);
   // The task's keys, and every registered method's option keys.
-  std::set<std::string> keys{"method",        "arm",    "elbow",       "path",  "limits",
-                             "speed_profile", "output", "speed_limit", "joints"};
+  std::set<std::string> keys{"method",        "arm",    "elbow",       "path",   "limits",
+                             "speed_profile", "output", "speed_limit", "joints", "ros"};
   std::string method_names;
   for (const Method& m : registered_methods()) {
     for (const auto& k : method_entry(m).option_keys) keys.insert(k);
@@ -345,7 +328,8 @@ Config parse_config(const std::string& text, const std::string& source, const st
     p.arc_length_profile = read_arc_length_profile(r, sp);
   else if (sp && !sp.IsNull())
     p.profile = read_profile(r, sp);
-  if (root["joints"]) c.joints = read_joints(r, root["joints"]);
+  if (root["joints"]) read_joints(r, root["joints"], c);
+  if (root["ros"]) c.ros = read_ros(r, root["ros"]);
   // Every method's options: a configuration may carry options for any of them.
   const YamlOptionReader options(r, root);
   for (const Method& m : registered_methods()) method_entry(m).read_options(options, c.method);

@@ -115,6 +115,14 @@ class Reader {
   std::string source_;
 };
 
+/// Sets root[k1]...[kn] = VALUE for one "KEY=VALUE" override (`--set`), creating
+/// missing mappings on the way. Throws InputError naming the assignment.
+void apply_override(YAML::Node& root, const std::string& assignment);
+
+// The ROS keys (config_ros.cpp): `joints` (names, offsets, directions) and `ros`.
+void read_joints(const Reader& r, const YAML::Node& node, Config& c);
+PointBound read_ros(const Reader& r, const YAML::Node& node);
+
 // The path readers (config_path.cpp).
 std::vector<Vec2> read_path(const Reader& r, const YAML::Node& node, const std::string& base_dir);
 void read_path_geometry(const Reader& r, const YAML::Node& node, Problem& p);

@@ -53,14 +53,29 @@ void add_task_checks(json& s, json& final_, const Result& r) {
   }
 }
 
+// The points of waypoints.csv and the joints they are written for.
+void add_ros(json& s, const SelectedPoints& ros, const JointConventions& joints) {
+  json list = json::array();
+  for (int j = 0; j < 2; ++j)
+    list.push_back({{"name", joints.names[j]},
+                    {"offset", joints.offset[j]},
+                    {"direction", joints.direction[j]}});
+  s["ros"] = {{"points", ros.points.size()},
+              {"points_added", ros.added},
+              {"guarantee_met", ros.holds},
+              {"joints", list}};
+}
+
 }  // namespace
 
-std::string summary_json(const Result& r, const std::vector<Sample>& samples, double rate) {
-  return summary_json(r, method_entry(r.method).report(r, rate), samples, rate);
+std::string summary_json(const Result& r, const std::vector<Sample>& samples, double rate,
+                         const SelectedPoints* ros, const JointConventions& joints) {
+  return summary_json(r, method_entry(r.method).report(r, rate), samples, rate, ros, joints);
 }
 
 std::string summary_json(const Result& r, const MethodReport& report,
-                         const std::vector<Sample>& samples, double rate) {
+                         const std::vector<Sample>& samples, double rate, const SelectedPoints* ros,
+                         const JointConventions& joints) {
   const Problem& in = r.problem;
   const MethodEntry& entry = method_entry(r.method);
   json s;
@@ -96,6 +111,7 @@ std::string summary_json(const Result& r, const MethodReport& report,
   add_task_checks(s, final_, r);
   s["final"] = final_;
   s["output"] = {{"rate", rate}, {"samples", samples.size()}};
+  add_ros(s, ros ? *ros : select_points(r, {}), joints);
   return s.dump(2) + "\n";
 }
 
@@ -188,18 +204,31 @@ std::vector<std::string> plan_file_names(const MethodReport& report) {
   return names;
 }
 
-std::vector<std::string> write_plan_files(const std::filesystem::path& dir, const Result& r,
-                                          const std::vector<Sample>& samples, double rate) {
+WrittenPlan write_plan_files(const std::filesystem::path& dir, const Result& r,
+                             const std::vector<Sample>& samples, double rate,
+                             const RosOutput& ros) {
   const MethodReport report = method_entry(r.method).report(r, rate);
-  const std::string summary = summary_json(r, report, samples, rate);
+  SelectedPoints points = select_points(r, ros.bound);
+  const std::string summary = summary_json(r, report, samples, rate, &points, ros.joints);
   write_text(dir / pf::kSummary.name, summary);
   write_text(dir / pf::kTrajectory.name, trajectory_csv(samples));
   write_text(dir / pf::kKnots.name, knots_csv(r));
   for (const auto& table : report.tables) write_text(dir / table.file, table_csv(table));
-  write_text(dir / pf::kWaypoints.name, waypoints_csv(joint_trajectory_points(r)));
+  write_text(dir / pf::kWaypoints.name, waypoints_csv(to_arm_frame(points.points, ros.joints)));
   write_text(dir / pf::kPlan.name, whole_plan_json(plan_json(r, report, rate), summary, samples));
   write_text(dir / pf::kMarker, std::string("twolink ") + kVersion + "\n");
-  return plan_file_names(report);
+  return {std::move(points), plan_file_names(report)};
+}
+
+void write_ros_files(const std::filesystem::path& dir, const Result& r, const RosOutput& ros,
+                     bool message, bool goal) {
+  if (!message && !goal) return;
+  const auto points = to_arm_frame(select_points(r, ros.bound).points, ros.joints);
+  if (message)
+    write_text(dir / pf::kJointTrajectory.name, joint_trajectory_yaml(points, ros.joints.names));
+  if (goal)
+    write_text(dir / pf::kRosGoal.name,
+               follow_joint_trajectory_goal_yaml(points, ros.joints.names));
 }
 
 }  // namespace twolink::io

@@ -8,7 +8,8 @@ void bind_problem(py::module_& m) {
   py::enum_<Elbow>(m, "Elbow",
                    "Which inverse-kinematics branch: positive (phi2 in [0, pi]) or negative.")
       .value("positive", Elbow::positive)
-      .value("negative", Elbow::negative);
+      .value("negative", Elbow::negative)
+      .value("automatic", Elbow::automatic);
   py::class_<Method>(m, "Method",
                      "A planning method by its registered name: Method.paper (two-phase time "
                      "scaling), Method.optimal (TOPP-RA), or Method('name') of one registered "

@@ -4,6 +4,7 @@
 // definition uses it as a default argument or return type.
 #pragma once
 
+#include <twolink/io/atomic_dir.hpp>
 #include <twolink/io/config.hpp>
 #include <twolink/io/joint_trajectory.hpp>
 #include <twolink/io/paper_example.hpp>
@@ -39,7 +40,21 @@ struct PyResult {
   Result r;
   double rate = 100.0;
   std::array<std::string, 2> joints = io::kDefaultJointNames;
+  io::RosOutput ros;  // the joint conventions and the bound on the points (names: `joints`)
 };
+
+/// The ROS output of a result: its conventions and bound, the names as set now.
+inline io::RosOutput ros_of(const PyResult& p) {
+  io::RosOutput ros = p.ros;
+  ros.joints.names = p.joints;
+  return ros;
+}
+
+/// The ROS points of a result in the arm's frame.
+inline std::vector<io::TrajectoryPoint> arm_points(const PyResult& p) {
+  const io::RosOutput ros = ros_of(p);
+  return io::to_arm_frame(io::select_points(p.r, ros.bound).points, ros.joints);
+}
 
 inline py::array_t<double> vec(std::span<const double> v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
@@ -83,11 +98,15 @@ inline std::string vec2_repr(const Vec2& v) {
 
 // Enumerations, Problem and its pieces, method options (bind_problem.cpp).
 void bind_problem(py::module_& m);
+// Geometric paths and the task keys beyond the paper's (bind_task.cpp), after bind_problem.
+void bind_task(py::module_& m);
 // Output options, Config and the configuration readers (bind_io.cpp).
 void bind_config(py::module_& m);
 // Status, the result pieces (bind_result_pieces.cpp) and Result (bind_result.cpp).
 void bind_result(py::module_& m);
 void bind_result_pieces(py::module_& m);  // called by bind_result
+// The dynamics functions and Result.simulate (bind_arm.cpp), after bind_result.
+void bind_arm(py::module_& m);
 // plan, plan_many and the JointTrajectory check (bind_io.cpp).
 void bind_planning(py::module_& m);
 

@@ -98,8 +98,8 @@ const MethodEntry& method_entry(const Method& method) {
   const std::shared_lock lock(r.mutex);
   for (const auto& e : r.entries)
     if (e.method == method) return e;
-  throw InputError("method: unknown method '" + method.name() + "' (registered: " +
-                   names(r.entries) + ")");
+  throw InputError("method: unknown method '" + method.name() +
+                   "' (registered: " + names(r.entries) + ")");
 }
 
 std::optional<Method> method_from_string(std::string_view name) {

@@ -134,8 +134,7 @@ double Motion::time_at(double s) const {
   double lo = law.t[k], hi = law.t[k + 1];
   const auto s_at = [&](double t) {
     const double tau = t - law.t[k];
-    return law.s[k] +
-           (law.sdot[k] + (0.5 * law.sddot[k] + law.sdddot[k] * tau / 6.0) * tau) * tau;
+    return law.s[k] + (law.sdot[k] + (0.5 * law.sddot[k] + law.sdddot[k] * tau / 6.0) * tau) * tau;
   };
   constexpr int kBisections = 60;
   for (int i = 0; i < kBisections; ++i) {

@@ -34,8 +34,9 @@ using namespace twolink;
 // Round-off of a reordered computation: far below any change of method.
 constexpr double kRelative = 1e-9;
 constexpr double kAbsolute = 1e-11;
-// Keys whose values are not results (the version changes with every release).
-const char* const kIgnored[] = {"twolink_version"};
+// Keys whose values are not results: the version changes with every release, the
+// jerk-limited solve's wall time with every run.
+const char* const kIgnored[] = {"twolink_version", "solve_time_s"};
 
 struct Case {
   const char* name;
@@ -131,6 +132,9 @@ json outputs(const Case& c) {
     if (name.size() > 5 && name.substr(name.size() - 5) == ".json") {
       std::ifstream in(file);
       out[name] = json::parse(in);
+      // plan.json repeats summary.json and every sample (one file, one plan):
+      // those are pinned as summary.json and trajectory.csv.
+      if (name == "plan.json") out[name].erase("summary"), out[name].erase("trajectory");
     } else if (name.size() > 4 && name.substr(name.size() - 4) == ".csv") {
       out[name] = {{"lines", line_count(file)}, {"rows", csv_rows(file, 41)}};
     } else if (name == "joint_trajectory.yaml") {

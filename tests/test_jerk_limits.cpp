@@ -6,8 +6,8 @@
 // did: the tip at 1.026 m/s under speed_limit 0.3 on path H).
 #include "support/dense.hpp"
 
-#include <twolink/optimal.hpp>
 #include <twolink/dynamics.hpp>
+#include <twolink/optimal.hpp>
 #include <twolink/paper_arm.hpp>
 #include <twolink/planner.hpp>
 #include <twolink/version.hpp>
@@ -53,7 +53,8 @@ Result plan_optimal(const Problem& p) {
 void expect_planned(const Result& r) {
   ASSERT_TRUE(r.status.ok()) << r.status.name() << ": " << r.status.message;
   ASSERT_TRUE(r.details_as<OptimalDetails>() && r.details_as<OptimalDetails>()->jerk);
-  EXPECT_TRUE(r.details_as<OptimalDetails>()->jerk->converged) << r.details_as<OptimalDetails>()->jerk->solver_message;
+  EXPECT_TRUE(r.details_as<OptimalDetails>()->jerk->converged)
+      << r.details_as<OptimalDetails>()->jerk->solver_message;
 }
 
 // The largest ratio over the joints of `peak` to `limit`: within the slack, and binding.

@@ -4,9 +4,9 @@
 #include "support/dense.hpp"
 #include "support/input_error.hpp"
 
-#include <twolink/optimal.hpp>
 #include <twolink/io/config.hpp>
 #include <twolink/io/paper_example.hpp>
+#include <twolink/optimal.hpp>
 #include <twolink/paper_arm.hpp>
 #include <twolink/planner.hpp>
 

@@ -8,8 +8,8 @@
 #include <twolink/report.hpp>
 
 #include <array>
-#include <iosfwd>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
@@ -54,10 +54,9 @@ enum class LimitKind {
   speed_limit,    // speed_limit: the tip-speed cap [m/s]
   speed_profile,  // speed_profile: the tip speed along the path [m/s]
 };
-inline constexpr std::array kLimitKinds{LimitKind::velocity,    LimitKind::acceleration,
-                                        LimitKind::jerk,        LimitKind::torque,
-                                        LimitKind::position,    LimitKind::speed_limit,
-                                        LimitKind::speed_profile};
+inline constexpr std::array kLimitKinds{
+    LimitKind::velocity, LimitKind::acceleration, LimitKind::jerk,         LimitKind::torque,
+    LimitKind::position, LimitKind::speed_limit,  LimitKind::speed_profile};
 /// The configuration key of a kind: "limits.velocity", ..., "speed_limit", "speed_profile".
 std::string_view config_key(LimitKind kind);
 /// Whether the problem sets a limit of this kind.

@@ -7,8 +7,8 @@
 #include <twolink/speed_fit.hpp>
 
 #include <any>
-#include <map>
 #include <functional>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <string>

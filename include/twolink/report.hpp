@@ -8,8 +8,8 @@
 #include <array>
 #include <cstdint>
 #include <limits>
-#include <string_view>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -22,8 +22,8 @@ class ReportValue {
  public:
   using Array = std::vector<ReportValue>;
   using Object = std::vector<std::pair<std::string, ReportValue>>;
-  using Variant = std::variant<std::monostate, bool, std::int64_t, double, std::string, Array,
-                               Object>;
+  using Variant =
+      std::variant<std::monostate, bool, std::int64_t, double, std::string, Array, Object>;
 
   ReportValue() = default;  // null
   ReportValue(bool v) : value(v) {}
@@ -73,11 +73,11 @@ struct ReportTable {
 };
 
 struct MethodReport {
-  ReportValue::Object summary;     // more keys of summary.json
-  ReportValue::Object final;       // more keys of summary.json's "final"
-  ReportValue::Object figures;     // more keys of plan.json (what the figures read)
-  std::vector<std::string> lines;  // the CLI report's lines about the method's own stages
-  std::vector<ReportTable> tables; // more CSV files of the plan folder
+  ReportValue::Object summary;      // more keys of summary.json
+  ReportValue::Object final;        // more keys of summary.json's "final"
+  ReportValue::Object figures;      // more keys of plan.json (what the figures read)
+  std::vector<std::string> lines;   // the CLI report's lines about the method's own stages
+  std::vector<ReportTable> tables;  // more CSV files of the plan folder
   /// phi_j of the joint path the method planned before it retimed the motion,
   /// where the retiming moved the tip between knots (the paper's initial
   /// splines, in their own parameter); empty: the motion's own path.

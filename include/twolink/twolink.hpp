@@ -17,6 +17,7 @@
 #include <twolink/report.hpp>
 #include <twolink/result.hpp>
 #include <twolink/scaling.hpp>
+#include <twolink/simulation.hpp>
 #include <twolink/speed_fit.hpp>
 #include <twolink/spline.hpp>
 #include <twolink/status.hpp>

@@ -23,6 +23,7 @@ from ._twolink import (  # noqa: F401
     ArmParams,
     Config,
     Elbow,
+    GeometricPath,
     InputError,
     JointLimits,
     KnotSpeedError,
@@ -35,6 +36,7 @@ from ._twolink import (  # noqa: F401
     OptimalOptions,
     OutputOptions,
     PaperOptions,
+    PointBound,
     Problem,
     Result,
     SpeedFitIteration,
@@ -45,7 +47,10 @@ from ._twolink import (  # noqa: F401
     Status,
     StatusCode,
     TimeLaw,
+    forward_dynamics,
+    inverse_dynamics,
     joint_trajectory_points_check,
+    mass_matrix,
     methods,
     paper_arm,
     paper_example,
@@ -59,13 +64,14 @@ from ._twolink import (  # noqa: F401
 from ._twolink import _load_config_file
 
 __all__ = [
-    "ArmParams", "Config", "Elbow", "InputError", "JointLimits", "JointState", "KnotSpeedError",
-    "LimitChecks", "LimitKind", "LinearScalingVariant", "Maxima", "Method", "MethodOptions",
-    "OptimalOptions", "OutputOptions", "PaperOptions", "Problem", "Result", "SpeedFitIteration",
-    "SpeedFitOptions", "SpeedFitResult", "SpeedProfile", "Status", "StatusCode", "TimeLaw",
-    "joint_trajectory_points_check", "load_config", "methods", "paper_arm", "paper_example",
-    "paper_example_yaml", "paper_limits", "paper_problem", "parse_config", "plan", "plan_many",
-    "__version__",
+    "ArmParams", "Config", "Elbow", "GeometricPath", "InputError", "JointLimits", "JointState",
+    "KnotSpeedError", "LimitChecks", "LimitKind", "LinearScalingVariant", "Maxima", "Method",
+    "MethodOptions", "OptimalOptions", "OutputOptions", "PaperOptions", "PointBound", "Problem",
+    "Result", "SpeedFitIteration", "SpeedFitOptions", "SpeedFitResult", "SpeedProfile", "Status",
+    "StatusCode", "TimeLaw", "forward_dynamics", "inverse_dynamics",
+    "joint_trajectory_points_check", "load_config", "mass_matrix", "methods", "paper_arm",
+    "paper_example", "paper_example_yaml", "paper_limits", "paper_problem", "parse_config", "plan",
+    "plan_many", "sweep", "__version__",
 ]
 
 
@@ -95,3 +101,6 @@ def load_config(path_or_text):
     if one_line and (_os.path.lexists(path_or_text) or _looks_like_path(path_or_text)):
         return _load_config_file(path_or_text)
     return parse_config(path_or_text, "<text>", ".")
+
+# twolink.sweep(base, axes): the module is callable (twolink/sweep.py).
+from . import sweep  # noqa: E402,F401

@@ -17,6 +17,7 @@ class InputError(ValueError):
 class Elbow(enum.Enum):
     positive = 0
     negative = 1
+    automatic = 2
 
 class Method(enum.Enum):
     paper = 0
@@ -32,7 +33,6 @@ class StatusCode(enum.Enum):
     limits_exceeded = 2
     infeasible = 3
     not_converged = 4
-    cancelled = 5
 
 class ArmParams:
     l1: float
@@ -55,6 +55,8 @@ class JointLimits:
     velocity: Array
     acceleration: Array
     torque: Optional[Array]
+    jerk: Optional[Array]                       # [rad/s^3]
+    position: Optional[Tuple[Array, Array]]     # [rad] ([lo1, hi1], [lo2, hi2])
     @overload
     def __init__(self) -> None: ...
     @overload
@@ -71,12 +73,23 @@ class SpeedProfile:
     def __init__(self, breakpoints: Sequence[Tuple[int, float]]) -> None: ...
     def copy(self) -> SpeedProfile: ...
 
+class GeometricPath:
+    @staticmethod
+    def from_segments(start: Vec2Like, segments: Sequence[Dict[str, Dict[str, Any]]]) -> GeometricPath: ...
+    def length(self) -> float: ...
+    knots: Array
+    def copy(self) -> GeometricPath: ...
+
 class Problem:
     arm: ArmParams
     elbow: Elbow
     knots: Array  # (N, 2), a copy
     limits: JointLimits
     profile: Optional[SpeedProfile]
+    geometry: Optional[GeometricPath]           # setting one sets knots
+    tolerance: Optional[float]                  # [m]
+    speed_limit: Optional[float]                # [m/s]
+    arc_length_profile: Optional[List[Tuple[float, float]]]  # [(m, m/s), ...]
     @overload
     def __init__(self) -> None: ...
     @overload
@@ -124,11 +137,19 @@ class OutputOptions:
     rate: float
     def __init__(self) -> None: ...
 
+class PointBound:
+    max_points: Optional[int]
+    rate: Optional[float]
+    def __init__(self) -> None: ...
+
 class Config:
     problem: Problem
     method: MethodOptions
     output: OutputOptions
     joints: List[str]
+    joint_offset: np.ndarray      # [rad] q = joint_direction * phi + joint_offset
+    joint_direction: np.ndarray   # +1 or -1 per joint
+    ros: PointBound
     def __init__(self) -> None: ...
     def copy(self) -> Config: ...
 
@@ -263,6 +284,9 @@ class Result:
     method: Method
     status: Status
     problem: Problem
+    def simulate(self, *, arm: Union[Dict[str, float], ArmParams, None] = ..., rate: float = ...,
+                 bandwidth: float = ..., kp: Sequence[float] = ..., kd: Sequence[float] = ...,
+                 feedforward: bool = ..., encoder_resolution: float = ...) -> Dict[str, Any]: ...
     duration: float
     knot_times: Array
     knot_angles: Array
@@ -309,3 +333,11 @@ def plan(problem: Problem, options: Union[MethodOptions, Method] = ...) -> Resul
 def plan_many(configs: Sequence[Config], threads: Optional[int] = None,
               errors: Literal["raise", "status"] = "raise") -> List[Result]: ...
 def joint_trajectory_points_check(result: Result, samples: int = 64) -> Dict[str, Any]: ...
+def inverse_dynamics(arm: ArmParams, phi: npt.ArrayLike, dphi: npt.ArrayLike,
+                     ddphi: npt.ArrayLike) -> np.ndarray: ...
+def forward_dynamics(arm: ArmParams, phi: npt.ArrayLike, dphi: npt.ArrayLike,
+                     tau: npt.ArrayLike) -> np.ndarray: ...
+def mass_matrix(arm: ArmParams, phi: npt.ArrayLike) -> np.ndarray: ...
+
+def sweep(base: Union[str, os.PathLike, Config], axes: Dict[str, Sequence[Any]],
+          threads: Optional[int] = None) -> List[Dict[str, Any]]: ...

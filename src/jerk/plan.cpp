@@ -4,8 +4,8 @@
 #include "jerk/workspace.hpp"
 
 #include "check.hpp"
-#include "stop.hpp"
 #include "outcomes.hpp"
+#include "stop.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -36,8 +36,8 @@ std::vector<std::string> report_lines(const Result& r, const OptimalDetails& d) 
     lines.push_back("  tf " + fixed(r.duration) + " s (time-optimal jerk-limited; " +
                     fixed(d.jerk->jerk_free_duration) + " s without jerk limits; " +
                     std::to_string(d.jerk->stages) + " stages, " +
-                    std::to_string(d.jerk->iterations) + " solver iterations; " +
-                    d.jerk->solver + ", " + fixed(d.jerk->solve_time_s, 3) + " s)");
+                    std::to_string(d.jerk->iterations) + " solver iterations; " + d.jerk->solver +
+                    ", " + fixed(d.jerk->solve_time_s, 3) + " s)");
   else
     lines.push_back("  tf " + fixed(r.duration) + " s (time-optimal along the fixed path)");
   if (r.knot_speed_error) {
@@ -59,8 +59,8 @@ MethodReport report(const Result& r, double) {
   MethodReport out;
   // The paper method's stages do not exist here.
   out.summary = {{"initial", {}}, {"linear_scaling", {}}, {"speed_fit", {}}};
-  out.figures = {{"initial", {}}, {"scaled", {}}, {"speed_fit", {}},
-                 {"final_label", "time-optimal"}};
+  out.figures = {
+      {"initial", {}}, {"scaled", {}}, {"speed_fit", {}}, {"final_label", "time-optimal"}};
   const auto* d = r.details_as<OptimalDetails>();
   if (d == nullptr) return out;
   Object optimal{{"grid_points", r.motion.law.s.size()},
@@ -104,8 +104,7 @@ void read_options(const OptionReader& in, MethodOptions& options) {
   OptimalOptions& o = options.optimal;
   if (in.has("optimal.min_stages")) o.min_stages = in.integer("optimal.min_stages");
   if (in.has("optimal.refine_factor")) o.refine_factor = in.integer("optimal.refine_factor");
-  if (in.has("optimal.max_refinements"))
-    o.max_refinements = in.integer("optimal.max_refinements");
+  if (in.has("optimal.max_refinements")) o.max_refinements = in.integer("optimal.max_refinements");
 }
 
 ReportValue report_options(const MethodOptions& options) {
@@ -129,8 +128,7 @@ MethodEntry optimal_method_entry() {
   e.summary = "time-optimal along the fixed path (TOPP-RA), jerk-limited with limits.jerk";
   using L = LimitHandling;
   // velocity, acceleration, jerk, torque, position, speed_limit, speed_profile
-  e.limits = {L::imposes, L::imposes, L::imposes, L::imposes,
-              L::imposes, L::imposes, L::imposes};
+  e.limits = {L::imposes, L::imposes, L::imposes, L::imposes, L::imposes, L::imposes, L::imposes};
   e.plan = [](const Problem& problem, const MethodOptions& options, MethodWorkspace* ws,
               Result& result) {
     plan_optimal(problem, options.optimal, static_cast<OptimalMethodWorkspace&>(*ws), result);

@@ -40,9 +40,8 @@ std::vector<double> from_zero(const std::vector<double>& times) {
 
 // initial_trajectory.csv: the evenly timed splines before scaling, at the output rate.
 ReportTable initial_trajectory(const ArmParams& arm, const JointTrajectory& traj, double rate) {
-  ReportTable table{"initial_trajectory.csv",
-                    "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2,y,z,speed,tau1,tau2",
-                    {}};
+  ReportTable table{
+      "initial_trajectory.csv", "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2,y,z,speed,tau1,tau2", {}};
   const double t0 = traj.knot_times().front();
   for (double t : sample_times(traj.duration(), rate)) {
     const Vec2 phi = traj.position(t0 + t), dphi = traj.velocity(t0 + t);
@@ -77,12 +76,11 @@ std::vector<std::string> report_lines(const Result& r, const PaperDetails& d) {
   lines.push_back("twolink plan: " + std::to_string(r.problem.knots.size()) +
                   " knots, initial tf " + fixed(d.initial_peaks.tf) + " s" +
                   (d.options.tf ? "" : " (tf auto)"));
-  lines.push_back("  linear scaling (" + std::string(to_string(d.linear.variant)) +
-                  "): lambda1 " + fixed(d.linear.lambda1, 6) + ", lambda2 " +
-                  fixed(d.linear.lambda2, 6) +
+  lines.push_back("  linear scaling (" + std::string(to_string(d.linear.variant)) + "): lambda1 " +
+                  fixed(d.linear.lambda1, 6) + ", lambda2 " + fixed(d.linear.lambda2, 6) +
                   (r.problem.speed_limit ? ", lambda3 " + fixed(d.linear.lambda3, 6) : "") +
-                  ", lambda " + fixed(d.linear.lambda, 6) + " -> tf " +
-                  fixed(d.scaled.duration()) + " s");
+                  ", lambda " + fixed(d.linear.lambda, 6) + " -> tf " + fixed(d.scaled.duration()) +
+                  " s");
   if (d.speed_fit) {
     const auto& best = d.speed_fit->best();
     lines.push_back("  speed fit: " + std::to_string(d.speed_fit->history.size() - 1) +
@@ -94,8 +92,7 @@ std::vector<std::string> report_lines(const Result& r, const PaperDetails& d) {
   }
   if (d.limit_rescale > 1.0)
     lines.push_back("  the speed fit broke a limit: rescaled by " + fixed(d.limit_rescale, 6) +
-                    " (tf " + fixed(d.fitted_peaks.tf) + " -> " + fixed(d.final_peaks.tf) +
-                    " s)");
+                    " (tf " + fixed(d.fitted_peaks.tf) + " -> " + fixed(d.final_peaks.tf) + " s)");
   lines.push_back("  final tf " + fixed(r.duration) + " s");
   return lines;
 }
@@ -201,14 +198,14 @@ void read_options(const OptionReader& in, MethodOptions& options) {
 ReportValue report_options(const MethodOptions& options) {
   const PaperOptions& p = options.paper;
   const SpeedFitOptions& f = p.speed_fit;
-  return Object{{"tf", p.tf ? ReportValue(*p.tf) : ReportValue("auto")},
-                {"linear_scaling", std::string(to_string(p.linear_scaling))},
-                {"speed_fit", Object{{"iterations", f.iterations},
-                                     {"first_clamp", ReportValue::Array{f.first_clamp[0],
-                                                                        f.first_clamp[1]}},
-                                     {"clamp", ReportValue::Array{f.clamp[0], f.clamp[1]}},
-                                     {"plateau", f.plateau},
-                                     {"enforce_limits", p.enforce_limits}}}};
+  return Object{
+      {"tf", p.tf ? ReportValue(*p.tf) : ReportValue("auto")},
+      {"linear_scaling", std::string(to_string(p.linear_scaling))},
+      {"speed_fit", Object{{"iterations", f.iterations},
+                           {"first_clamp", ReportValue::Array{f.first_clamp[0], f.first_clamp[1]}},
+                           {"clamp", ReportValue::Array{f.clamp[0], f.clamp[1]}},
+                           {"plateau", f.plateau},
+                           {"enforce_limits", p.enforce_limits}}}};
 }
 
 // The profile as the speed fit follows it: by time, between the knot times.
@@ -225,8 +222,7 @@ MethodEntry paper_method_entry() {
   e.summary = "the paper's two phases: linear time scaling, then the iterative speed fit";
   using L = LimitHandling;
   // velocity, acceleration, jerk, torque, position, speed_limit, speed_profile
-  e.limits = {L::imposes, L::imposes, L::reports, L::reports,
-              L::imposes, L::imposes, L::follows};
+  e.limits = {L::imposes, L::imposes, L::reports, L::reports, L::imposes, L::imposes, L::follows};
   e.plan = [](const Problem& problem, const MethodOptions& options, MethodWorkspace* ws,
               Result& result) {
     plan_paper(problem, options.paper, static_cast<PaperWorkspace&>(*ws), result);

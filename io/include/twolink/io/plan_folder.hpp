@@ -35,21 +35,25 @@ inline constexpr File kJointTrajectory{"joint_trajectory.yaml", ""};
 // With `plan --view` or `twolink view`: the interactive page (io/viewer.hpp).
 inline constexpr File kViewer{"viewer.html", ""};
 
+// With `plan --ros-goal` only: a control_msgs/action/FollowJointTrajectory goal.
+inline constexpr File kRosGoal{"follow_joint_trajectory_goal.yaml", ""};
+
 /// The files twolink adds to a plan folder only when asked (figures/ aside): they
-/// are twolink's own as much as those of files_of.
-inline std::vector<File> optional_files() { return {kJointTrajectory, kViewer}; }
+/// are twolink's own as much as the common ones.
+inline std::vector<File> optional_files() { return {kJointTrajectory, kRosGoal, kViewer}; }
 
 /// Marks a folder as twolink's own, so that a later run may replace it.
 inline constexpr std::string_view kMarker = ".twolink-plan";
 
-/// Everything else twolink's commands write into a plan folder, beside files_of()
+/// Everything else twolink's commands write into a plan folder, beside the plan files
 /// and the marker: a folder holding any other entry is twolink's only in part, and
 /// is not replaced without --overwrite (atomic_dir.hpp, own_files.cpp). A command
 /// that writes a new file into a plan folder adds its name here.
-inline constexpr std::array<std::string_view, 4> kOtherOwnFiles = {
-    "joint_trajectory.yaml",  // plan --ros
-    "viewer.html",            // the viewer page
-    "simulation.csv",         // the simulation's results
+inline constexpr std::array<std::string_view, 5> kOtherOwnFiles = {
+    "joint_trajectory.yaml",              // plan --ros
+    "follow_joint_trajectory_goal.yaml",  // plan --ros-goal
+    "viewer.html",                        // the viewer page
+    "simulation.csv",                     // the simulation's results
     "simulation.json"};
 /// Folders a command writes into a plan folder: figures/ (plot, plan --plot;
 /// checked file by file) and simulation/ (the simulation's own, taken whole).

@@ -3,6 +3,8 @@
 // stages). Every number is written in the shortest form that reads back exactly.
 #pragma once
 
+#include <twolink/io/joint_trajectory.hpp>
+
 #include <twolink/result.hpp>
 
 #include <filesystem>
@@ -12,10 +14,14 @@
 namespace twolink::io {
 
 /// The summary of a result as JSON text (the content of summary.json).
-std::string summary_json(const Result& result, const std::vector<Sample>& samples, double rate);
+/// `ros` are the points of waypoints.csv (summary `ros: {points, points_added}` and the
+/// joint conventions); nullptr: the points without a bound, in the model's frame.
+std::string summary_json(const Result& result, const std::vector<Sample>& samples, double rate,
+                         const SelectedPoints* ros = nullptr, const JointConventions& joints = {});
 /// The same with the method's report made already.
 std::string summary_json(const Result& result, const MethodReport& report,
-                         const std::vector<Sample>& samples, double rate);
+                         const std::vector<Sample>& samples, double rate,
+                         const SelectedPoints* ros = nullptr, const JointConventions& joints = {});
 
 /// A report table as CSV text: its header, then each row's numbers in the
 /// shortest form that reads back exactly.
@@ -28,9 +34,21 @@ std::vector<std::string> plan_file_names(const MethodReport& report);
 /// trajectory.csv of the samples.
 std::string trajectory_csv(const std::vector<Sample>& samples);
 
-/// Writes every file of the result's plan folder into `dir` (which must exist);
-/// returns their names (plan_file_names).
-std::vector<std::string> write_plan_files(const std::filesystem::path& dir, const Result& result,
-                                          const std::vector<Sample>& samples, double rate);
+/// What write_plan_files wrote: the points of waypoints.csv (in the model's
+/// frame) and the names of the plan files.
+struct WrittenPlan {
+  SelectedPoints points;
+  std::vector<std::string> files;
+};
+
+/// Writes every file of the result's plan folder into `dir` (which must exist).
+/// waypoints.csv holds the points `ros` asks for, in the arm's frame.
+WrittenPlan write_plan_files(const std::filesystem::path& dir, const Result& result,
+                             const std::vector<Sample>& samples, double rate,
+                             const RosOutput& ros = {});
+
+/// The ROS files of `plan --ros` / `--ros-goal`, of the same points as waypoints.csv.
+void write_ros_files(const std::filesystem::path& dir, const Result& result, const RosOutput& ros,
+                     bool message, bool goal);
 
 }  // namespace twolink::io
