@@ -183,7 +183,7 @@ PlanFolder read_plan_folder(const fs::path& dir) {
     }
     p.has_profile = !p.breakpoints.empty();
   }
-  if (!summary.is_null("/speed_fit"))
+  if (summary.has("/speed_fit") && !summary.is_null("/speed_fit"))
     p.best_iteration = static_cast<int>(summary.number("/speed_fit/best_iteration"));
 
   if (p.knots.rows() != p.knot_count || p.knot_count < 2)

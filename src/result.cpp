@@ -3,6 +3,7 @@
 #include <twolink/result.hpp>
 
 #include "check.hpp"
+#include "limit_checks.hpp"
 #include "peak_search.hpp"
 
 #include <algorithm>
@@ -168,6 +169,16 @@ Vec2 Result::max_jerk() const {
   if (maxima.jerk) return *maxima.jerk;
   if (!has_motion()) return Vec2::Zero();
   return continuous_max(motion, [](const JointState& s, double) { return s.dddphi; });
+}
+
+void finish_plan(Result& result, double tolerance) {
+  if (result.has_motion()) {
+    const Motion& m = result.motion;
+    result.maxima.velocity = continuous_max(m, [](const JointState& s, double) { return s.dphi; });
+    result.maxima.acceleration =
+        continuous_max(m, [](const JointState& s, double) { return s.ddphi; });
+  }
+  detail::finish_limit_checks(result, tolerance);
 }
 
 std::vector<double> sample_times(double duration, double rate) {

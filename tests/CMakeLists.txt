@@ -173,3 +173,9 @@ if(TWOLINK_BUILD_APP)
   target_compile_definitions(test_cli_arm PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
   add_dependencies(test_cli_arm twolink_cli)
 endif()
+
+# A method registered from outside the library, through the unchanged writers.
+if(TARGET twolink_io)
+  twolink_add_test(test_method_table)
+  target_link_libraries(test_method_table PRIVATE twolink_io nlohmann_json::nlohmann_json)
+endif()

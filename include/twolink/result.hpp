@@ -100,6 +100,13 @@ class Result {
   Vec2 max_jerk() const;
 };
 
+/// For a method's plan entry (method.hpp): the motion's velocity and acceleration
+/// maxima by the continuous search (each piece sampled, every peak that can reach
+/// the largest refined), the torque and jerk maxima where the problem limits them,
+/// the checks with `tolerance` (relative) and the status (ok or limits_exceeded,
+/// naming every limit exceeded).
+void finish_plan(Result& result, double tolerance);
+
 /// One controller-rate sample of a result: the joint state, the tip, its speed
 /// and the joint torques.
 struct Sample {
