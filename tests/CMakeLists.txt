@@ -179,3 +179,6 @@ if(TARGET twolink_io)
   twolink_add_test(test_method_table)
   target_link_libraries(test_method_table PRIVATE twolink_io nlohmann_json::nlohmann_json)
 endif()
+
+# Every method against every limit kind, as the method table declares it.
+twolink_add_test(test_limit_matrix)

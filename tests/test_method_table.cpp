@@ -73,8 +73,8 @@ void plan_constant_speed(const Problem& p, const MethodOptions& options, MethodW
   for (std::size_t j = 0; j < 2; ++j) {
     std::vector<double> angle;
     for (const Vec2& q : r.knot_angles) angle.push_back(q[static_cast<int>(j)]);
-    r.motion.path[j] = CubicSpline(s, angle, BoundaryCondition::not_a_knot(),
-                                   BoundaryCondition::not_a_knot());
+    r.motion.path[j] =
+        CubicSpline(s, angle, BoundaryCondition::not_a_knot(), BoundaryCondition::not_a_knot());
   }
   const double length = s.back();
   const double v = std::min(o.speed, std::sqrt(o.acceleration * length));
@@ -111,8 +111,7 @@ MethodEntry constant_speed_entry() {
   e.summary = "the path parameter at a constant speed, with acceleration ramps";
   using L = LimitHandling;
   // velocity, acceleration, jerk, torque, position, speed_limit, speed_profile
-  e.limits = {L::reports, L::reports, L::reports, L::reports,
-              L::imposes, L::reports, L::refuses};
+  e.limits = {L::reports, L::reports, L::reports, L::reports, L::imposes, L::reports, L::refuses};
   e.plan = plan_constant_speed;
   e.validate_options = [](const MethodOptions& o) {
     const auto c = options_of(o);
@@ -131,15 +130,14 @@ MethodEntry constant_speed_entry() {
   };
   e.report_options = [](const MethodOptions& o) {
     const auto c = options_of(o);
-    return ReportValue(
-        ReportValue::Object{{"speed", c.speed}, {"acceleration", c.acceleration}});
+    return ReportValue(ReportValue::Object{{"speed", c.speed}, {"acceleration", c.acceleration}});
   };
   e.report = [](const Result& r, double) {
     MethodReport out;
     const auto* d = r.details_as<ConstantSpeedDetails>();
     if (d == nullptr) return out;
     out.summary = {{"constant_speed", ReportValue::Object{{"cruise_speed", d->cruise_speed},
-                                                         {"ramp_distance", d->ramp_distance}}}};
+                                                          {"ramp_distance", d->ramp_distance}}}};
     out.lines = {"twolink plan (constant_speed): cruise " + std::to_string(d->cruise_speed) +
                  " m/s"};
     return out;
