@@ -17,11 +17,11 @@ namespace {
 
 using namespace twolink;
 
-constexpr double kRate = 2e3;     // [Hz] dense sampling
-constexpr double kSlack = 1e-3;   // relative, over a limit on the dense sampling
-constexpr double kBinds = 0.99;   // a binding limit: the peak within 1 % of it
-constexpr double kBelow = 0.9;    // a limit below the free motion's peak binds
-constexpr double kLoose = 1e3;    // a factor that takes a limit out of play
+constexpr double kRate = 2e3;    // [Hz] dense sampling
+constexpr double kSlack = 1e-3;  // relative, over a limit on the dense sampling
+constexpr double kBinds = 0.99;  // a binding limit: the peak within 1 % of it
+constexpr double kBelow = 0.9;   // a limit below the free motion's peak binds
+constexpr double kLoose = 1e3;   // a factor that takes a limit out of play
 
 Problem path_h() {
   std::vector<Vec2> tips;
@@ -45,8 +45,8 @@ Peaks dense(const Result& r) {
     const JointState s = r.state(r.duration * k / n);
     p.velocity = p.velocity.cwiseMax(s.dphi.cwiseAbs());
     p.acceleration = p.acceleration.cwiseMax(s.ddphi.cwiseAbs());
-    p.torque = p.torque.cwiseMax(
-        inverse_dynamics(r.problem.arm, s.phi, s.dphi, s.ddphi).cwiseAbs());
+    p.torque =
+        p.torque.cwiseMax(inverse_dynamics(r.problem.arm, s.phi, s.dphi, s.ddphi).cwiseAbs());
     p.low = p.low.cwiseMin(s.phi);
     p.high = p.high.cwiseMax(s.phi);
     p.tip_speed = std::max(p.tip_speed, tip_velocity(r.problem.arm, s.phi, s.dphi).norm());
@@ -161,8 +161,7 @@ TEST_P(LimitMatrix, PositionHoldsOrIsAnInputError) {
   (*p.limits.position)[0][1] = free.high[0] - 0.05;
   const Result out = plan_with(m, p);
   EXPECT_EQ(out.status.code, StatusCode::invalid_input);
-  EXPECT_NE(out.status.message.find("limits.position[0]"), std::string::npos)
-      << out.status.message;
+  EXPECT_NE(out.status.message.find("limits.position[0]"), std::string::npos) << out.status.message;
 }
 
 // The profile: imposed as an upper bound on the tip speed (optimal), followed by

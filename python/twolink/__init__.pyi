@@ -19,9 +19,15 @@ class Elbow(enum.Enum):
     negative = 1
     automatic = 2
 
-class Method(enum.Enum):
-    paper = 0
-    optimal = 1
+class Method:
+    """A planning method by its registered name."""
+    paper: Method
+    optimal: Method
+    def __init__(self, name: str) -> None: ...
+    @property
+    def name(self) -> str: ...
+
+def methods() -> List[str]: ...
 
 class LinearScalingVariant(enum.Enum):
     paper = 0
@@ -184,14 +190,24 @@ class Maxima:
     @property
     def acceleration(self) -> Array: ...
 
+class LimitKind(enum.Enum):
+    velocity = ...
+    acceleration = ...
+    jerk = ...
+    torque = ...
+    position = ...
+    speed_limit = ...
+    speed_profile = ...
+
 class LimitChecks:
+    tolerance: float
     velocity_ratio: Array
     acceleration_ratio: Array
     torque_ratio: Optional[Array]
-    velocity_ok: bool
-    acceleration_ok: bool
-    torque_ok: Optional[bool]
-    def all_ok(self) -> bool: ...
+    jerk_ratio: Optional[Array]
+    tip_speed_ratio: Optional[float]
+    def holds(self, kind: LimitKind) -> bool: ...
+    def all_hold(self) -> bool: ...
 
 class KnotSpeedError:
     speed: Array
@@ -215,70 +231,12 @@ class SpeedFitResult:
     def knot_times(self, iteration: int) -> Array: ...
     def knot_speeds(self, iteration: int) -> Array: ...
 
-class LinearScaling:
-    variant: LinearScalingVariant
-    lambda1: float
-    lambda2: float
-    lambda_: float
-
-class TrajectoryPeaks:
-    tf: float
-    max_velocity: Array
-    max_acceleration: Array
-
-class PaperDetails:
-    options: PaperOptions
-    initial_tf: float
-    initial_peaks: TrajectoryPeaks
-    linear: LinearScaling
-    speed_fit: Optional[SpeedFitResult]
-    fitted_peaks: TrajectoryPeaks
-    limit_rescale: float
-    final_peaks: TrajectoryPeaks
-    initial_knot_times: Array
-    scaled_knot_times: Array
-    fitted_knot_times: Array
-    final_knot_times: Array
-
 class TimeLaw:
     s: Array
     t: Array
     sdot: Array
     sddot: Array
     sdddot: Array
-
-class ProfileShortfall:
-    s_from: float
-    s_to: float
-    t_from: float
-    t_to: float
-    knot_from: int
-    knot_to: int
-    max_deficit: float
-
-class JerkSolveReport:
-    jerk_free_duration: float
-    stages: int
-    solver: str
-    iterations: int
-    interior_point_iterations: int
-    ipopt_iterations: int
-    solve_time_s: float
-    converged: bool
-    solver_message: str
-
-class OptimalDetails:
-    options: OptimalOptions
-    knot_s: Array
-    knot_grid: List[int]
-    law: TimeLaw
-    arc_length: Array
-    path_speed: Array
-    limit_ratio: float
-    refinements: int
-    max_profile_excess: float
-    profile_shortfalls: List[ProfileShortfall]
-    jerk: Optional[JerkSolveReport]
 
 class Result:
     method: Method
@@ -291,11 +249,10 @@ class Result:
     knot_times: Array
     knot_angles: Array
     maxima: Maxima
-    limits: LimitChecks
-    limits_ok: bool
+    checks: LimitChecks
+    law: TimeLaw
     knot_speed_error: Optional[KnotSpeedError]
-    paper: Optional[PaperDetails]
-    optimal: Optional[OptimalDetails]
+    def report(self) -> Dict[str, Any]: ...
     rate: float
     joint_names: List[str]
     breaks: Array
