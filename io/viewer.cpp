@@ -1,5 +1,7 @@
 #include <twolink/io/viewer.hpp>
 
+#include <twolink/io/simulation_io.hpp>
+
 #include <twolink/io/atomic_dir.hpp>
 #include <twolink/io/plan_folder.hpp>
 #include <twolink/io/plan_folder_reader.hpp>
@@ -259,6 +261,15 @@ std::string viewer_data_json(const fs::path& dir, const std::string& title) {
   data["binding"] = binding_limit(s, p.trajectory);
   data["knots"] = {{"t", p.knots.col("t")}, {"y", p.knots.col("y")}, {"z", p.knots.col("z")}};
   data["samples"] = samples;
+  // `twolink simulate DIR` leaves the executed motion beside the plan: a ghost arm.
+  if (fs::is_regular_file(dir / "simulation.csv")) {
+    const CsvColumns sim = read_csv_columns(dir / "simulation.csv", kSimulationCsvHeader);
+    data["simulation"] = {{"label", "simulated"},
+                          {"columns",
+                           {{"t", column(sim.col("t"), true)},
+                            {"phi1", column(sim.col("phi1"), true)},
+                            {"phi2", column(sim.col("phi2"), true)}}}};
+  }
   return script_safe(data.dump());
 }
 

@@ -8,6 +8,7 @@
 #include <twolink/io/limits.hpp>
 
 #include "support/input_error.hpp"
+#include "support/temp_folder.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -33,19 +34,9 @@ using test::input_error_message;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-class IoTest : public ::testing::Test {
+class IoTest : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    std::mt19937 rng(std::random_device{}());
-    root_ = fs::temp_directory_path() / ("twolink-test-io-" + std::to_string(::getpid()) + "-" +
-                                         std::to_string(rng() % 1000000));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(root_, ignored);
-  }
+  IoTest() : TempFolderTest("io") {}
 
   fs::path put(const fs::path& relative, const std::string& text) {
     const fs::path p = root_ / relative;
@@ -75,8 +66,6 @@ class IoTest : public ::testing::Test {
     ::waitpid(child, nullptr, 0);
     return child;
   }
-
-  fs::path root_;
 };
 
 class AtomicDir : public IoTest {};

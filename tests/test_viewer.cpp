@@ -10,8 +10,10 @@
 #include <twolink/io/paper_example.hpp>
 #include <twolink/io/plan_folder.hpp>
 #include <twolink/io/plan_writer.hpp>
+#include <twolink/io/simulation_io.hpp>
 #include <twolink/io/viewer.hpp>
 
+#include <twolink/simulation.hpp>
 #include <twolink/twolink.hpp>
 
 #include <gtest/gtest.h>
@@ -347,6 +349,38 @@ TEST_F(Cli, ViewRefusesBadFoldersWithOneErrorLine) {
   expect_invalid({"view", "notaplan"}, {"summary.json", "/method"});
   expect_invalid({"view"}, {"dir"});
   expect_invalid({"plan", "x.yaml", "--json", "--view"}, {"--view", "--json"});
+}
+
+}  // namespace
+
+namespace {
+
+// A folder that `twolink simulate` has run in carries the executed motion: the
+// page gets it as the ghost arm's columns, exactly simulation.csv's.
+TEST(Viewer, SimulationBesideThePlanIsTheGhostArm) {
+  const fs::path dir = paper_folder(Method::optimal);
+  EXPECT_FALSE(embedded_data(io::viewer_html(dir)).contains("simulation"));
+  const io::Config config = io::paper_example_config(61);
+  MethodOptions options = config.method;
+  options.method = Method::optimal;
+  const Result r = plan(config.problem, options);
+  SimulationOptions o;
+  o.real_arm = o.planned_arm = r.problem.arm;
+  o.duration = r.duration;
+  o.rate = 100.0;
+  o.gains = critically_damped_gains(r.problem.arm, r.knot_angles.front(), 10.0);
+  const SimulationResult sim = simulate(reference_of(r), o);
+  test::cli::write_text(dir / "simulation.csv", io::simulation_csv(sim));
+  const json data = embedded_data(io::viewer_html(dir));
+  ASSERT_TRUE(data.contains("simulation"));
+  const auto t = decode(data["simulation"]["columns"]["t"]);
+  const auto phi1 = decode(data["simulation"]["columns"]["phi1"]);
+  ASSERT_EQ(t.size(), sim.samples.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_EQ(t[i], sim.samples[i].t);
+    EXPECT_EQ(phi1[i], sim.samples[i].phi[0]);
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

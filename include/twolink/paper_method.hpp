@@ -16,9 +16,9 @@ namespace twolink {
 
 /// Peak joint rates of one trajectory, over the continuous spline.
 struct TrajectoryPeaks {
-  double tf = 0.0;        // [s]
-  Vec2 max_velocity;      // [rad/s]   max |phi_j'|
-  Vec2 max_acceleration;  // [rad/s^2] max |phi_j''|
+  double tf = 0.0;                       // [s]
+  Vec2 max_velocity = Vec2::Zero();      // [rad/s]   max |phi_j'|
+  Vec2 max_acceleration = Vec2::Zero();  // [rad/s^2] max |phi_j''|
 };
 
 /// Every intermediate result of the paper's method.

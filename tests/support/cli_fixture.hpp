@@ -4,6 +4,8 @@
 // Needs TWOLINK_CLI, TWOLINK_SOURCE_DIR and TWOLINK_TEST_DATA_DIR (tests/CMakeLists.txt).
 #pragma once
 
+#include "temp_folder.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -146,23 +148,14 @@ struct Result {
   std::string err;  // stderr
 };
 
-class Cli : public ::testing::Test {
+class Cli : public test::TempFolderTest {
  protected:
+  Cli() : TempFolderTest("cli") {}
+
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "." + info->name();
-    for (char& c : name)
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.') c = '_';
-    root_ =
-        fs::temp_directory_path() / ("twolink-test-cli-" + std::to_string(::getpid()) + "-" + name);
-    fs::remove_all(root_);
+    TempFolderTest::SetUp();
     fs::create_directories(root_ / "capture");
     fs::create_directories(work_ = root_ / "work");
-  }
-
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(root_, ignored);
   }
 
   /// Writes `text` to work/`name` and returns its path.
@@ -249,7 +242,7 @@ class Cli : public ::testing::Test {
     expect_invalid(args, needles);
   }
 
-  fs::path root_, work_;
+  fs::path work_;
 };
 
 // Sample times of trajectory.csv: t_k = k / rate below tf, then tf itself.
