@@ -66,11 +66,11 @@ class Motion {
   /// duration the end position held at rest. A NaN t gives a NaN state. No
   /// allocation: a control loop may call it every cycle.
   void at_time(double t, JointState& out) const;
-  /// The state from piece `piece`'s own polynomials at t (one-sided at its ends).
-  void on_piece(std::size_t piece, double t, JointState& out) const;
-  /// A bound on max |phi_j'| on piece `piece` [rad/s]: the path piece's largest
+  /// The state from piece (stage) `stage`'s own polynomials at t (one-sided at its ends).
+  void on_piece(std::size_t stage, double t, JointState& out) const;
+  /// A bound on max |phi_j'| on piece `stage` [rad/s]: the path piece's largest
   /// slope times the stage's largest sdot.
-  double piece_speed_bound(std::size_t piece) const;
+  double piece_speed_bound(std::size_t stage) const;
   /// The time [s] at which the law reaches path parameter s (clamped to the path).
   double time_at(double s) const;
 };
