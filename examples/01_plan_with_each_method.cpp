@@ -22,7 +22,7 @@ int main() {
   problem.profile = twolink::SpeedProfile{{{1, 0.0}, {6, 0.2}, {26, 0.2}, {31, 0.0}}};  // [m/s]
 
   int failures = 0;
-  for (const twolink::Method method : {twolink::Method::paper, twolink::Method::optimal}) {
+  for (const twolink::Method& method : {twolink::Method::paper, twolink::Method::optimal}) {
     twolink::MethodOptions options;
     options.method = method;
     const twolink::Result result = twolink::plan(problem, options);  // throws only on bad input

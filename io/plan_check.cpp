@@ -51,7 +51,7 @@ YAML::Node planned_node(const PlannedMotion& m) {
 
 // Within a limit, as the method's own check judges it (the optimal method's law
 // holds its limits to 1e-3, relative; the paper's to round-off).
-double tolerance_of(Method m) {
+double tolerance_of(const Method& m) {
   return m == Method::optimal ? kOptimalLimitTolerance : kLimitCheckTolerance;
 }
 

@@ -49,7 +49,7 @@ std::string plan_error(const std::string& yaml, Method method = Method::paper) {
 // A tolerance of 1e-20 m ran for minutes (each refinement round copied both splines
 // per distance evaluation); now it is floored relative to the arm's reach.
 TEST(Budget, ToleranceFarBelowRoundOffIsRefusedStatingTheFloor) {
-  for (const Method method : {Method::paper, Method::optimal}) {
+  for (const Method& method : {Method::paper, Method::optimal}) {
     EXPECT_EQ(plan_error(kCorner + "  tolerance: 1.0e-20\n" + kLimits, method),
               "path.tolerance 1e-20 m is below 3.2e-09 m, 1e-09 of the arm's reach l1 + l2 = 3.2 "
               "m: deviations that small are round-off; raise path.tolerance");
@@ -158,7 +158,7 @@ TEST(Values, PathDeviationBoundsADenseSamplingWithoutRefinement) {
       "speed_profile: {arc_length: [[0, 0], [2.6156548417853163, 0.47980055045856851], "
       "[5.6946612969362604, 0]]}\n";
   for (const std::string& yaml : {kCorner + "  tolerance: 1000\n" + kLimits, stretched}) {
-    for (const Method method : {Method::paper, Method::optimal}) {
+    for (const Method& method : {Method::paper, Method::optimal}) {
       SCOPED_TRACE(std::string(to_string(method)) + "\n" + yaml);
       io::Config c = parse(yaml);
       c.method.method = method;
@@ -183,7 +183,7 @@ TEST(Status, GravityBeyondATorqueLimitIsInfeasibleForEveryMethod) {
       "path: {knots: [[1.0, 1.0], [1.5, 1.5], [2.0, 1.0]]}\n"
       "limits: {velocity: [0.35, 0.5], acceleration: [0.4, 0.8], torque: [40, 100]}\n";
   std::vector<std::string> messages;
-  for (const Method method : {Method::paper, Method::optimal}) {
+  for (const Method& method : {Method::paper, Method::optimal}) {
     io::Config c = parse(yaml);
     c.method.method = method;
     const Result r = plan(c.problem, c.method);

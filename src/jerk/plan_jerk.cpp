@@ -126,7 +126,7 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
     plan.waypoints[k] = {law.t[k], p.phi, p.d1 * v, p.d1 * a + p.d2 * (v * v)};
   }
 
-  result.maxima = {r.max_velocity, r.max_acceleration};
+  result.maxima = {r.max_velocity, r.max_acceleration, {}, {}};
   result.knot_speed_error.reset();
   plan.profile_shortfalls.clear();
   plan.max_profile_excess = 0.0;
