@@ -27,9 +27,7 @@ json plan_json_of(const Result& r, const MethodReport& report, double rate) {
   j["figure_data_version"] = plan_folder::kFigureDataVersion;
   j["twolink_version"] = kVersion;
   j["method"] = std::string(to_string(r.method));
-  j["arm"] = {{"l1", a.l1}, {"l2", a.l2}, {"lc1", a.lc1}, {"lc2", a.lc2},
-              {"m1", a.m1}, {"m2", a.m2}, {"ma", a.ma},   {"mb", a.mb},
-              {"I1", a.I1}, {"I2", a.I2}, {"g", a.g}};
+  j["arm"] = detail::arm_json(a);
   j["elbow"] = in.elbow == Elbow::positive ? "positive" : "negative";
   j["knot_count"] = in.knots.size();
   j["rate"] = rate;

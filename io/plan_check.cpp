@@ -1,3 +1,5 @@
+#include "report_json.hpp"
+
 #include <twolink/io/plan_check.hpp>
 
 #include "config_reader.hpp"
@@ -195,20 +197,8 @@ std::string plan_check_json(const PlannedMotion& m, const PlanCheck& c) {
   }
   f["limits_ok"] = c.limits_ok;
   const ArmParams& a = c.arm;
-  s["check"] = {{"arm",
-                 {{"l1", a.l1},
-                  {"l2", a.l2},
-                  {"lc1", a.lc1},
-                  {"lc2", a.lc2},
-                  {"m1", a.m1},
-                  {"m2", a.m2},
-                  {"ma", a.ma},
-                  {"mb", a.mb},
-                  {"I1", a.I1},
-                  {"I2", a.I2},
-                  {"g", a.g}}},
-                {"samples", c.samples},
-                {"limits_exceeded", c.exceeded}};
+  s["check"] = {
+      {"arm", detail::arm_json(a)}, {"samples", c.samples}, {"limits_exceeded", c.exceeded}};
   return s.dump(2) + "\n";
 }
 

@@ -1,6 +1,7 @@
 // Internal to twolink_io: a method's report data (twolink/report.hpp) as JSON.
 #pragma once
 
+#include <twolink/arm.hpp>
 #include <twolink/report.hpp>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,12 @@ inline nlohmann::json to_json(const ReportValue& v) {
     }
   };
   return std::visit(Visit{}, v.value);
+}
+
+/// The arm's parameters as JSON, keyed as the configuration's `arm` mapping.
+inline nlohmann::json arm_json(const ArmParams& a) {
+  return {{"l1", a.l1}, {"l2", a.l2}, {"lc1", a.lc1}, {"lc2", a.lc2}, {"m1", a.m1}, {"m2", a.m2},
+          {"ma", a.ma}, {"mb", a.mb}, {"I1", a.I1},   {"I2", a.I2},   {"g", a.g}};
 }
 
 /// Sets target[key] for every entry of `object` (replacing what is there).

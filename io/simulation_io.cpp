@@ -1,3 +1,5 @@
+#include "report_json.hpp"
+
 #include <twolink/io/simulation_io.hpp>
 
 #include "config_reader.hpp"
@@ -95,18 +97,7 @@ std::string simulation_json(const SimulationResult& result, const SimulationOpti
   j["cycles"] = result.cycles;
   j["final_error"] = pair(result.final_error);
   j["final_tip_error"] = result.final_tip_error;
-  j["simulate"] = {{"arm",
-                    {{"l1", a.l1},
-                     {"l2", a.l2},
-                     {"lc1", a.lc1},
-                     {"lc2", a.lc2},
-                     {"m1", a.m1},
-                     {"m2", a.m2},
-                     {"ma", a.ma},
-                     {"mb", a.mb},
-                     {"I1", a.I1},
-                     {"I2", a.I2},
-                     {"g", a.g}}},
+  j["simulate"] = {{"arm", detail::arm_json(a)},
                    {"rate", o.rate},
                    {"kp", pair(o.gains.kp)},
                    {"kd", pair(o.gains.kd)},
