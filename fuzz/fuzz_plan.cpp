@@ -38,7 +38,7 @@ std::string describe(const Problem& p, const MethodOptions& o) {
   add("arm: l1 %.17g l2 %.17g lc1 %.17g lc2 %.17g m1 %.17g m2 %.17g ma %.17g mb %.17g I1 %.17g I2 "
       "%.17g g %.17g\n",
       a.l1, a.l2, a.lc1, a.lc2, a.m1, a.m2, a.ma, a.mb, a.I1, a.I2, a.g);
-  add("elbow %d method %d\nknots:", static_cast<int>(p.elbow), static_cast<int>(o.method));
+  add("elbow %d method %s\nknots:", static_cast<int>(p.elbow), o.method.name().c_str());
   for (const Vec2& k : p.knots) add(" {%.17g, %.17g},", k[0], k[1]);
   const auto& l = p.limits;
   add("\nvelocity %.17g %.17g acceleration %.17g %.17g\n", l.velocity[0], l.velocity[1],
