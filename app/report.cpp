@@ -61,6 +61,12 @@ void print_plan_summary(std::FILE* out, const Result& r) {
   else
     s += fmt::format("  torque        joint 1 {:.3f} N m, joint 2 {:.3f} N m (no torque limits)\n",
                      tau[0], tau[1]);
+  if (r.problem.payload_range)  // the torque line above is the larger of the two ends
+    for (const double payload : payloads_to_check(r.problem)) {
+      const Vec2 at = r.max_torque_at(payload);
+      s += fmt::format("    at {:g} kg   joint 1 {:.3f} N m, joint 2 {:.3f} N m\n", payload, at[0],
+                       at[1]);
+    }
   const Vec2 jerk = r.max_jerk();
   if (lim.jerk)
     s += ratio_line("jerk", jerk, *lim.jerk, "rad/s^3");

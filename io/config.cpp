@@ -29,7 +29,8 @@ using namespace detail;
 
 namespace {
 
-ArmParams read_arm(const Reader& r, const YAML::Node& node) {
+// `arm.mb: [lightest, heaviest]` is a payload range; arm.mb is then its heaviest end.
+ArmParams read_arm(const Reader& r, const YAML::Node& node, std::optional<PayloadRange>& range) {
   r.require_map(node, "arm");
   r.only_keys(node, "arm", {"l1", "l2", "lc1", "lc2", "m1", "m2", "ma", "mb", "I1", "I2", "g"});
   ArmParams arm = paper_arm();  // a configuration may leave any key at the paper's value
@@ -37,8 +38,16 @@ ArmParams read_arm(const Reader& r, const YAML::Node& node) {
       {"l1", &arm.l1}, {"l2", &arm.l2}, {"lc1", &arm.lc1}, {"lc2", &arm.lc2},
       {"m1", &arm.m1}, {"m2", &arm.m2}, {"ma", &arm.ma},   {"mb", &arm.mb},
       {"I1", &arm.I1}, {"I2", &arm.I2}, {"g", &arm.g}};
-  for (const auto& [key, target] : fields)
-    if (node[key]) *target = r.number(node[key], std::string("arm.") + key);
+  for (const auto& [key, target] : fields) {
+    if (!node[key]) continue;
+    if (target == &arm.mb && node[key].IsSequence()) {
+      const auto ends = r.numbers(node[key], "arm.mb", 2);
+      range = PayloadRange{ends[0], ends[1]};
+      arm.mb = ends[1];
+      continue;
+    }
+    *target = r.number(node[key], std::string("arm.") + key);
+  }
   return arm;
 }
 
@@ -306,7 +315,7 @@ Config parse_config(const std::string& text, const std::string& source, const st
     else
       r.fail(method, "method", "must be one of " + method_names + ", got '" + m + "'");
   }
-  p.arm = root["arm"] ? read_arm(r, root["arm"]) : paper_arm();
+  p.arm = root["arm"] ? read_arm(r, root["arm"], p.payload_range) : paper_arm();
   if (const auto elbow = root["elbow"]) {
     const auto e = r.text(elbow, "elbow");
     if (e == "positive")

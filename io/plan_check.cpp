@@ -38,6 +38,12 @@ YAML::Node planned_node(const PlannedMotion& m) {
       {"l1", a.l1}, {"l2", a.l2}, {"lc1", a.lc1}, {"lc2", a.lc2}, {"m1", a.m1}, {"m2", a.m2},
       {"ma", a.ma}, {"mb", a.mb}, {"I1", a.I1},   {"I2", a.I2},   {"g", a.g}};
   for (const auto& [k, v] : arm) root["arm"][k] = v;
+  if (m.payload_range) {
+    YAML::Node range(YAML::NodeType::Sequence);
+    range.push_back((*m.payload_range)[0]);
+    range.push_back((*m.payload_range)[1]);
+    root["arm"]["mb"] = range;
+  }
   root["limits"]["velocity"] = pair_node(m.limits.velocity);
   root["limits"]["acceleration"] = pair_node(m.limits.acceleration);
   if (m.limits.torque) root["limits"]["torque"] = pair_node(*m.limits.torque);
@@ -76,8 +82,21 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
   const std::pair<const char*, double*> fields[] = {
       {"l1", &a.l1}, {"l2", &a.l2}, {"lc1", &a.lc1}, {"lc2", &a.lc2}, {"m1", &a.m1}, {"m2", &a.m2},
       {"ma", &a.ma}, {"mb", &a.mb}, {"I1", &a.I1},   {"I2", &a.I2},   {"g", &a.g}};
-  for (const auto& [key, target] : fields)
-    *target = r.number(root["arm"][key], std::string("arm.") + key);
+  for (const auto& [key, target] : fields) {
+    const YAML::Node value = root["arm"][key];
+    if (target == &a.mb && value.IsSequence()) {  // a payload range: both ends are checked
+      const auto ends = r.numbers(value, "arm.mb", 2);
+      c.payloads = {ends[0], ends[1]};
+      a.mb = ends[1];
+      continue;
+    }
+    *target = r.number(value, std::string("arm.") + key);
+  }
+  if (c.payloads.empty()) c.payloads = {a.mb};
+  if (c.payloads.front() < 0.0 || c.payloads.front() > c.payloads.back())
+    throw InputError(fmt::format("arm.mb: [{}, {}] must be [lightest, heaviest] kg, 0 <= lightest "
+                                 "<= heaviest",
+                                 c.payloads.front(), c.payloads.back()));
   const YAML::Node lim = root["limits"];
   c.limits.velocity = r.vec2(lim["velocity"], "limits.velocity");
   c.limits.acceleration = r.vec2(lim["acceleration"], "limits.acceleration");
@@ -91,6 +110,7 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
 
   const CsvColumns t = read_csv_columns(m.dir / pf::kTrajectory.name, pf::kTrajectory.header);
   c.samples = t.rows();
+  c.max_torque_at.assign(c.payloads.size(), Vec2::Zero());
   std::array<Vec2, 2> range{Vec2::Constant(1e300), Vec2::Constant(-1e300)};
   for (std::size_t i = 0; i < t.rows(); ++i) {
     const Vec2 phi(t.col("phi1")[i], t.col("phi2")[i]);
@@ -98,7 +118,13 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
     const Vec2 ddphi(t.col("ddphi1")[i], t.col("ddphi2")[i]);
     c.max_velocity = c.max_velocity.cwiseMax(dphi.cwiseAbs());
     c.max_acceleration = c.max_acceleration.cwiseMax(ddphi.cwiseAbs());
-    c.max_torque = c.max_torque.cwiseMax(inverse_dynamics(c.arm, phi, dphi, ddphi).cwiseAbs());
+    for (std::size_t e = 0; e < c.payloads.size(); ++e) {
+      ArmParams carrying = c.arm;
+      carrying.mb = c.payloads[e];
+      c.max_torque_at[e] =
+          c.max_torque_at[e].cwiseMax(inverse_dynamics(carrying, phi, dphi, ddphi).cwiseAbs());
+      c.max_torque = c.max_torque.cwiseMax(c.max_torque_at[e]);
+    }
     c.max_tip_speed = std::max(c.max_tip_speed, tip_velocity(c.arm, phi, dphi).norm());
     range[0] = range[0].cwiseMin(phi);
     range[1] = range[1].cwiseMax(phi);
@@ -151,8 +177,16 @@ std::string plan_check_report(const PlannedMotion& m, const PlanCheck& c) {
                      what, v[0], lim[0], unit, percent(v[0] / lim[0]), v[1], lim[1], unit,
                      percent(v[1] / lim[1]));
   };
-  if (c.arm.mb != m.arm.mb)
-    s += fmt::format("  payload       {} kg (planned {} kg)\n", c.arm.mb, m.arm.mb);
+  const auto payload = [](const std::vector<double>& ends) {
+    return ends.size() == 1 ? fmt::format("{}", ends[0])
+                            : fmt::format("[{}, {}]", ends.front(), ends.back());
+  };
+  const std::vector<double> planned =
+      m.payload_range ? std::vector<double>{(*m.payload_range)[0], (*m.payload_range)[1]}
+                      : std::vector<double>{m.arm.mb};
+  if (c.payloads != planned)
+    s += fmt::format("  payload       {} kg (planned {} kg)\n", payload(c.payloads),
+                     payload(planned));
   line("velocity", c.max_velocity, c.limits.velocity, "rad/s");
   line("acceleration", c.max_acceleration, c.limits.acceleration, "rad/s^2");
   if (c.limits.torque)
@@ -181,6 +215,15 @@ std::string plan_check_json(const PlannedMotion& m, const PlanCheck& c) {
   f["max_velocity"] = pair(c.max_velocity);
   f["max_acceleration"] = pair(c.max_acceleration);
   f["max_torque"] = pair(c.max_torque);
+  f.erase("max_torque_at_payload");
+  s.erase("payload_range");
+  if (c.payloads.size() == 2) {
+    s["payload_range"] = c.payloads;
+    json ends = json::array();
+    for (std::size_t e = 0; e < 2; ++e)
+      ends.push_back({{"payload", c.payloads[e]}, {"max_torque", pair(c.max_torque_at[e])}});
+    f["max_torque_at_payload"] = ends;
+  }
   f["velocity_ratio"] = pair(c.velocity_ratio);
   f["acceleration_ratio"] = pair(c.acceleration_ratio);
   f["max_tip_speed"] = c.max_tip_speed;

@@ -86,6 +86,8 @@ std::string summary_json(const Result& r, const MethodReport& report,
   s["path_length"] = polyline_length(in.knots);
   s["elbow"] = in.elbow == Elbow::positive ? "positive" : "negative";
   s["limits"] = limits_json(in.limits);
+  if (in.payload_range)
+    s["payload_range"] = {in.payload_range->lightest, in.payload_range->heaviest};
   json final_ = {{"tf", r.duration},
                  {"knot_times", r.knot_times},
                  {"max_velocity", pair(r.maxima.velocity)},
@@ -95,6 +97,12 @@ std::string summary_json(const Result& r, const MethodReport& report,
                  {"velocity_ratio", pair(r.checks.velocity_ratio)},
                  {"acceleration_ratio", pair(r.checks.acceleration_ratio)},
                  {"limits_ok", r.checks.all_hold()}};
+  if (in.payload_range) {
+    json ends = json::array();
+    for (const double payload : payloads_to_check(in))
+      ends.push_back({{"payload", payload}, {"max_torque", pair(r.max_torque_at(payload))}});
+    final_["max_torque_at_payload"] = ends;
+  }
   final_["error_norm"] = r.knot_speed_error ? json(r.knot_speed_error->error_norm) : json(nullptr);
   if (r.checks.torque_ratio) {
     final_["torque_ratio"] = pair(*r.checks.torque_ratio);

@@ -148,6 +148,20 @@ void bind_problem(py::module_& m) {
           "(N, 2) array of tip positions (y, z) [m] (a copy: assign an array to change it).")
       .def_readwrite("limits", &Problem::limits, "JointLimits")
       .def_readwrite("profile", &Problem::profile, "SpeedProfile or None")
+      .def_property(
+          "payload_range",
+          [](const Problem& p) -> py::object {
+            if (!p.payload_range) return py::none();
+            return py::make_tuple(p.payload_range->lightest, p.payload_range->heaviest);
+          },
+          [](Problem& p, const std::optional<std::array<double, 2>>& range) {
+            if (range)
+              p.payload_range = PayloadRange{(*range)[0], (*range)[1]};
+            else
+              p.payload_range.reset();
+          },
+          "(lightest, heaviest) tip payload [kg] the plan must hold for, or None (arm.mb "
+          "alone); arm.mb must lie within it")
       .def(
           "validate", [](const Problem& p) { validate(p); },
           "Raises InputError naming the first invalid or missing item.");

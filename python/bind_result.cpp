@@ -268,7 +268,12 @@ void bind_result(py::module_& m) {
           "breaks", [](const PyResult& p) { return vec(p.r.breaks()); },
           "Times where the pieces join (knot or grid times) [s]")
       .def(
-          "max_torque", [](const PyResult& p) { return p.r.max_torque(); }, "max |tau_j| [N m]")
+          "max_torque", [](const PyResult& p) { return p.r.max_torque(); },
+          "max |tau_j| [N m] (with a payload range, the larger of its two ends)")
+      .def(
+          "max_torque_at",
+          [](const PyResult& p, double payload) { return p.r.max_torque_at(payload); },
+          arg("payload"), "max |tau_j| [N m] with the tip payload `payload` [kg] instead of arm.mb")
       .def(
           "max_jerk", [](const PyResult& p) { return p.r.max_jerk(); }, "max |phi_j'''| [rad/s^3]")
       .def(

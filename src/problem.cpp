@@ -32,11 +32,34 @@ void require_set(const Problem& problem) {
   }
 }
 
+void validate_payload_range(const Problem& problem) {
+  const PayloadRange& range = *problem.payload_range;
+  for (const auto& [end, value] :
+       {std::pair{"[0] (lightest)", range.lightest}, std::pair{"[1] (heaviest)", range.heaviest}})
+    if (!std::isfinite(value) || value < 0.0 || value > kMaxArmMass)
+      throw InputError(std::string("arm.mb") + end + " must be a payload in [0, " +
+                       detail::num(kMaxArmMass) + "] kg, got " + detail::num(value));
+  if (range.lightest > range.heaviest)
+    throw InputError("arm.mb: [" + detail::num(range.lightest) + ", " +
+                     detail::num(range.heaviest) +
+                     "] must be [lightest, heaviest] with lightest <= heaviest");
+  const double mb = problem.arm.mb;
+  if (mb < range.lightest || mb > range.heaviest)
+    throw InputError("arm.mb = " + detail::num(mb) + " kg must lie within the payload range [" +
+                     detail::num(range.lightest) + ", " + detail::num(range.heaviest) + "] kg");
+}
+
 }  // namespace
+
+std::vector<double> payloads_to_check(const Problem& problem) {
+  if (!problem.payload_range) return {problem.arm.mb};
+  return {problem.payload_range->lightest, problem.payload_range->heaviest};
+}
 
 void validate(const Problem& problem) {
   require_set(problem);
   validate(problem.arm);
+  if (problem.payload_range) validate_payload_range(problem);
   validate_knots(problem.knots);
   validate(problem.limits);
   if (problem.profile) validate(*problem.profile, problem.knots.size());

@@ -144,9 +144,18 @@ std::optional<double> Result::profile_speed(double t) const {
 
 Vec2 Result::max_torque() const {
   if (maxima.torque) return *maxima.torque;
+  Vec2 worst = Vec2::Zero();
+  for (const double payload : payloads_to_check(problem))
+    worst = worst.cwiseMax(max_torque_at(payload));
+  return worst;
+}
+
+Vec2 Result::max_torque_at(double payload) const {
   if (!has_motion()) return Vec2::Zero();
-  const auto torque = [this](const JointState& s, double) {
-    return inverse_dynamics(problem.arm, s.phi, s.dphi, s.ddphi);
+  ArmParams arm = problem.arm;
+  arm.mb = payload;
+  const auto torque = [&arm](const JointState& s, double) {
+    return inverse_dynamics(arm, s.phi, s.dphi, s.ddphi);
   };
   // Before the start and after the end the arm holds still: gravity alone.
   const Vec2 at_rest =

@@ -39,6 +39,9 @@ target_link_libraries(test_optimal PRIVATE twolink_io)
 
 twolink_add_test(test_jerk)
 
+twolink_add_test(test_payload_range)
+target_link_libraries(test_payload_range PRIVATE twolink_io nlohmann_json::nlohmann_json)
+
 twolink_add_test(test_jerk_limits)
 
 twolink_add_test(test_ipm support/counting_new.cpp)

@@ -39,6 +39,34 @@ TEST_F(Cli, CheckReEvaluatesAWrittenPlanWithoutReplanning) {
   EXPECT_EQ(run({"check", (out() / "missing").string()}).code, 2);
 }
 
+TEST_F(Cli, APayloadRangeIsPlannedReportedAndReCheckedAtBothEnds) {
+  std::string yaml = lift_config();
+  yaml.replace(yaml.find("mb: 2.0"), 7, "mb: [0.0, 5.0]");
+  const Result planned = plan(config(yaml), {});
+  ASSERT_EQ(planned.code, 0) << planned.err;
+  EXPECT_TRUE(contains(planned.out, "at 0 kg")) << planned.out;
+  EXPECT_TRUE(contains(planned.out, "at 5 kg")) << planned.out;
+  const json s = read_json(out() / "summary.json");
+  EXPECT_EQ(s["payload_range"], json::array({0.0, 5.0}));
+  ASSERT_EQ(s["final"]["max_torque_at_payload"].size(), 2U);
+  const auto dir = out().string();
+  // `check` takes the planned range, both ends; a wider one breaks a limit.
+  const Result same = run({"check", dir});
+  EXPECT_EQ(same.code, 0) << same.out << same.err;
+  const Result wider = run({"check", dir, "--set", "arm.mb=[0, 8]", "--json"});
+  EXPECT_EQ(wider.code, 3) << wider.out << wider.err;
+  const json w = json::parse(wider.out);
+  EXPECT_EQ(w["payload_range"], json::array({0.0, 8.0}));
+  EXPECT_EQ(w["final"]["max_torque_at_payload"][1]["payload"].get<double>(), 8.0);
+  const Result text = run({"check", dir, "--set", "arm.mb=[0, 8]"});
+  EXPECT_TRUE(contains(text.out, "payload       [0, 8] kg (planned [0, 5] kg)")) << text.out;
+  // One payload inside the range holds; a reversed range is exit 2.
+  EXPECT_EQ(run({"check", dir, "--set", "arm.mb=3"}).code, 0);
+  const Result bad = run({"check", dir, "--set", "arm.mb=[5, 1]"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(contains(bad.err, "lightest <= heaviest")) << bad.err;
+}
+
 TEST_F(Cli, SimulateWritesItsFilesBesideThePlanOrIntoAFolder) {
   ASSERT_EQ(plan(config(lift_config()), {"--quiet"}).code, 0);
   const auto dir = out().string();

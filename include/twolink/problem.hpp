@@ -18,8 +18,20 @@ namespace twolink {
 /// Largest tip distance from a geometric path, unless the problem says otherwise.
 inline constexpr double kDefaultPathTolerance = 1e-4;  // [m]
 
+/// A tip payload known only within bounds [kg] (`arm.mb: [lightest, heaviest]`):
+/// the plan keeps every limit for every payload between. Each joint torque is
+/// affine in the tip mass (the dynamics are linear in the masses), so a limit
+/// that holds at both ends holds for every payload between them.
+struct PayloadRange {
+  double lightest = 0.0;  // [kg]
+  double heaviest = 0.0;  // [kg]
+};
+
 struct Problem {
-  ArmParams arm;                        // every length, mass and g must be set
+  ArmParams arm;  // every length, mass and g must be set
+  /// Unset: the payload is arm.mb. Set: arm.mb lies within it and is the payload
+  /// of the written torques (the configuration reader takes the heaviest).
+  std::optional<PayloadRange> payload_range;
   Elbow elbow = Elbow::positive;        // automatic: the branch within limits.position
   std::vector<Vec2> knots;              // tip positions (y, z) [m], at least 2
   JointLimits limits;                   // velocity and acceleration must be set
@@ -38,6 +50,10 @@ struct Problem {
   /// [m/s] the tip speed never exceeds this.
   std::optional<double> speed_limit;
 };
+
+/// The payloads whose torques the plan must keep within limits.torque: arm.mb,
+/// or both ends of the payload range.
+std::vector<double> payloads_to_check(const Problem& problem);
 
 /// Throws InputError naming the first invalid or missing item.
 void validate(const Problem& problem);

@@ -92,7 +92,12 @@ class Result {
   std::span<const double> breaks() const { return motion.breaks(); }
   /// max |tau_j| over the continuous motion and the rest states before and after
   /// it [N m], by sampling each piece and refining every local peak: O(pieces).
+  /// With a payload range, the larger of its two ends (which bound every
+  /// payload between).
   Vec2 max_torque() const;
+  /// The same with the tip payload `payload` [kg] instead of arm.mb (computed,
+  /// never the planner's stored maxima).
+  Vec2 max_torque_at(double payload) const;
   /// max tip speed over the continuous motion [m/s], refined and widened so that
   /// a dense sampling never finds more.
   double max_tip_speed() const;

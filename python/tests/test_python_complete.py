@@ -63,6 +63,30 @@ def test_every_task_key_is_a_problem_field_and_plans_the_same():
         twolink.GeometricPath.from_segments([0, 0], [{"curve": {}}])
 
 
+def test_payload_range_from_yaml_and_as_a_problem_field(source_dir):
+    text = (source_dir / "examples/vertical-lift/vertical-lift.yaml").read_text()
+    ranged = twolink.load_config(text.replace("mb: 2.0", "mb: [0.0, 5.0]"))
+    assert ranged.problem.payload_range == (0.0, 5.0)
+    assert ranged.problem.arm.mb == 5.0
+    r = twolink.plan(ranged)
+    assert r.status.code == twolink.StatusCode.ok
+    light, heavy = r.max_torque_at(0.0), r.max_torque_at(5.0)
+    assert list(r.max_torque()) == pytest.approx([max(a, b) for a, b in zip(light, heavy)])
+    ends = r.summary()["final"]["max_torque_at_payload"]
+    assert [e["payload"] for e in ends] == [0.0, 5.0]
+    # The same range set on the Problem plans the same; None is one payload again.
+    p = twolink.load_config(text).problem
+    p.arm.mb = 5.0
+    p.payload_range = (0.0, 5.0)
+    assert twolink.plan(p, twolink.Method.optimal).duration == pytest.approx(r.duration, rel=1e-12)
+    p.payload_range = None
+    p.arm.mb = 0.0  # the lightest alone plans faster (and breaks a limit at 5 kg)
+    assert twolink.plan(p, twolink.Method.optimal).duration < r.duration
+    p.payload_range = (3.0, 1.0)
+    with pytest.raises(twolink.InputError, match="lightest <= heaviest"):
+        p.validate()
+
+
 def test_status_codes_include_not_converged():
     names = {c.name for c in twolink.StatusCode.__members__.values()}
     assert names == {"ok", "invalid_input", "limits_exceeded", "infeasible", "not_converged",

@@ -20,6 +20,10 @@ SquaredProfile::SquaredProfile(const SpeedProfile& profile,
 StageConstraints::StageConstraints(const Problem& problem, const JointPath& path,
                                    const std::vector<std::size_t>& knot_grid, OptimalWorkspace& ws)
     : problem_(problem), path_(path), ws_(ws), n_(ws.points.size() - 1) {
+  if (const auto& range = problem_.payload_range) {
+    payload_shift_ = {range->lightest - problem_.arm.mb, range->heaviest - problem_.arm.mb};
+    payload_ends_ = 2;
+  }
   // Tip arc length and mid-stage path speed (only the profile and the cap need them).
   ws_.sigma.assign(n_ + 1, 0.0);
   ws_.mid_w.assign(n_, 0.0);

@@ -12,6 +12,7 @@
 #include "optimal/workspace.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -51,6 +52,9 @@ class StageConstraints {
   double step(std::size_t i) const { return grid(i + 1).s - grid(i).s; }
   double mid_s(std::size_t i) const { return 0.5 * (grid(i).s + grid(i + 1).s); }
   const std::optional<SquaredProfile>& profile() const { return profile_; }
+  // Payload e (0 .. payload_ends() - 1) as a shift from arm.mb [kg].
+  std::size_t payload_ends() const { return payload_ends_; }
+  double payload_shift(std::size_t e) const { return payload_shift_[e]; }
   // The tip-speed cap the stages impose [m/s]: speed_limit less the excess the
   // continuous check lets pass between grid points, so the motion never exceeds
   // speed_limit itself (the margin takes at most half of a cap below 0.2 mm/s);
@@ -85,8 +89,16 @@ class StageConstraints {
       rows[count++] = {p1.d1[j] + d2 * p1.d2[j], p1.d2[j], -al, al};
       if (lim.torque) {
         const double tl = (*lim.torque)[j] * ws_.tight_torque[i];
-        rows[count++] = {p0.A[j], p0.B[j], -tl - p0.g[j], tl - p0.g[j]};
-        rows[count++] = {p1.A[j] + d2 * p1.B[j], p1.B[j], -tl - p1.g[j], tl - p1.g[j]};
+        // At arm.mb, and with a payload range at each end of it (dm from arm.mb).
+        for (std::size_t e = 0; e < payload_ends_; ++e) {
+          const double dm = payload_shift_[e];
+          const double a0 = p0.A[j] + dm * p0.Ap[j], b0 = p0.B[j] + dm * p0.Bp[j];
+          const double g0 = p0.g[j] + dm * p0.gp[j];
+          const double a1 = p1.A[j] + dm * p1.Ap[j], b1 = p1.B[j] + dm * p1.Bp[j];
+          const double g1 = p1.g[j] + dm * p1.gp[j];
+          rows[count++] = {a0, b0, -tl - g0, tl - g0};
+          rows[count++] = {a1 + d2 * b1, b1, -tl - g1, tl - g1};
+        }
       }
     }
     rows[count++] = {d2, 1.0, next.lo, next.hi};
@@ -101,6 +113,10 @@ class StageConstraints {
   OptimalWorkspace& ws_;
   std::size_t n_;  // stages
   std::optional<SquaredProfile> profile_;
+  // The payloads whose torques the rows bound, as shifts from arm.mb [kg]: arm.mb
+  // alone, or the two ends of the payload range.
+  std::array<double, 2> payload_shift_{0.0, 0.0};
+  std::size_t payload_ends_ = 1;
 };
 
 }  // namespace twolink::detail

@@ -72,8 +72,12 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
         return l0 * v0[j] + lm * vm[j] + l1 * v1[j];
       };
       const double xr = x0 + 2.0 * u * d * r;
-      t_max = std::max(t_max, std::abs(at(p0.A, pm.A, p1.A) * u + at(p0.B, pm.B, p1.B) * xr +
-                                       at(p0.g, pm.g, p1.g)));
+      const double tau =
+          at(p0.A, pm.A, p1.A) * u + at(p0.B, pm.B, p1.B) * xr + at(p0.g, pm.g, p1.g);
+      const double per_kg =
+          at(p0.Ap, pm.Ap, p1.Ap) * u + at(p0.Bp, pm.Bp, p1.Bp) * xr + at(p0.gp, pm.gp, p1.gp);
+      for (std::size_t e = 0; e < stages.payload_ends(); ++e)
+        t_max = std::max(t_max, std::abs(tau + stages.payload_shift(e) * per_kg));
     }
     c.velocity[j] = v_max;
     c.acceleration[j] = a_max;

@@ -20,7 +20,9 @@ namespace twolink::detail {
 struct Row {
   double a, b, lo, hi;
 };
-constexpr int kMaxRows = 9;  // 2 x acceleration, 2 x torque, at both ends; target set
+// Per joint: acceleration, torque at the two ends of a payload range, each at
+// both ends of the stage; then the target set.
+constexpr int kMaxRows = 13;
 using Rows = std::array<Row, kMaxRows>;
 
 // The feasible x = sdot^2 [m^2/s^2] of one grid point; empty when lo > hi.

@@ -26,6 +26,9 @@ struct PathPoint {
   Vec2 d1, d2;        // phi_s, phi_ss
   double w;           // |J phi_s|: tip speed per unit sdot
   Vec2 A, B, g;       // joint torque tau = A u + B x + g [N m]
+  // Torque per kg of tip payload: with the payload arm.mb + dm the torque is
+  // tau + dm (Ap u + Bp x + gp), since the dynamics are linear in the masses.
+  Vec2 Ap, Bp, gp;
 };
 
 /// The path point at s, which lies in spline piece `piece`.

@@ -129,6 +129,11 @@ void nothing_planned(const Problem& problem, const OptimalOptions& options, Stat
 void plan_optimal(const Problem& problem, const OptimalOptions& options, OptimalMethodWorkspace& ws,
                   Result& result) {
   validate(options);
+  // The jerk-limited solve bounds the torque of one payload only.
+  if (problem.limits.jerk && problem.limits.torque && problem.payload_range)
+    throw InputError(
+        "arm.mb: a payload range with limits.torque is not kept by the jerk-limited solve "
+        "(limits.jerk): give one payload, or remove limits.jerk");
   result = Result{};
   result.method = Method::optimal;
   result.problem = problem;

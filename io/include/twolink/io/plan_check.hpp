@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace twolink::io {
 
@@ -16,8 +17,10 @@ struct PlanCheck {
   ArmParams arm;                      // as checked (planned, with the --set changes)
   JointLimits limits;                 // as checked
   std::optional<double> speed_limit;  // [m/s]
+  std::vector<double> payloads;       // [kg] arm.mb, or both ends of a payload range
   std::size_t samples = 0;            // states of trajectory.csv evaluated
   Vec2 max_velocity = Vec2::Zero(), max_acceleration = Vec2::Zero(), max_torque = Vec2::Zero();
+  std::vector<Vec2> max_torque_at;  // [N m] per entry of `payloads`
   double max_tip_speed = 0.0;
   Vec2 velocity_ratio = Vec2::Zero(), acceleration_ratio = Vec2::Zero();
   std::optional<Vec2> torque_ratio;
