@@ -1,0 +1,110 @@
+// Planning time of the time-optimal method on geometric tasks (lines and arcs
+// within path.tolerance): a pick-and-place of four segments, the same with jerk
+// limits, a rectangle of four lines with corners, a vertical lift of
+// line-arc-line with torque limits and a circle. Each should take at most a few
+// tens of BM_OptimalH61, whatever the geometry.
+#include <twolink/io/config.hpp>
+
+#include <twolink/planner.hpp>
+
+#include "plan_loop.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+namespace {
+
+using namespace twolink;
+
+const std::string kPickPlace = R"(
+method: optimal
+arm: {l1: 0.325, l2: 0.275, lc1: 0.16, lc2: 0.12, m1: 4.0, m2: 2.0, ma: 1.5, mb: 0.5,
+      I1: 0.035, I2: 0.0126, g: 0.0}
+elbow: auto
+path:
+  start: [0.30, -0.20]
+  segments:
+    - line: {to: [0.30, -0.05]}
+    - line: {to: [0.30, 0.05]}
+    - arc: {center: [0.20, 0.05], sweep_deg: 90}
+    - line: {to: [0.10, 0.15]}
+  tolerance: 1.0e-4
+limits:
+  velocity: [6.0, 8.0]
+  acceleration: [30.0, 50.0]
+  torque: [20.0, 8.0]
+  position: [[-2.6, 2.6], [-2.6, 2.6]]
+speed_limit: 2.0
+)";
+
+// Four lines with four corners the joint splines round off.
+const std::string kRectangle = R"(
+method: optimal
+arm: {l1: 0.4, l2: 0.3, lc1: 0.2, lc2: 0.15, m1: 5.0, m2: 3.0, ma: 2.0, mb: 1.0, I1: 0.0667,
+      I2: 0.0225, g: 0.0}
+path:
+  start: [0.30, 0.10]
+  segments:
+    - line: {to: [0.50, 0.10]}
+    - line: {to: [0.50, 0.30]}
+    - line: {to: [0.30, 0.30]}
+    - line: {to: [0.30, 0.12]}
+  tolerance: 1.0e-4
+limits: {velocity: [3.0, 5.0], acceleration: [10.0, 20.0]}
+)";
+
+// examples/vertical-lift/vertical-lift.yaml: a 2 kg payload lifted against gravity.
+const std::string kLift = R"(
+method: optimal
+arm: {l1: 0.5, l2: 0.4, lc1: 0.25, lc2: 0.2, m1: 4.0, m2: 2.5, ma: 1.5, mb: 2.0, I1: 0.0833,
+      I2: 0.0333, g: 9.81}
+elbow: negative
+path:
+  start: [0.70, -0.20]
+  segments:
+    - line: {to: [0.70, 0.10]}
+    - arc: {center: [0.50, 0.10], sweep_deg: 90}
+    - line: {to: [0.30, 0.30]}
+  tolerance: 1.0e-4
+limits:
+  velocity: [2.0, 3.0]
+  acceleration: [8.0, 12.0]
+  torque: [90.0, 30.0]
+)";
+
+// A whole circle of radius 0.15 m in front of a SCARA-like arm.
+const std::string kCircle = R"(
+method: optimal
+arm: {l1: 0.4, l2: 0.3, lc1: 0.2, lc2: 0.15, m1: 5.0, m2: 3.0, ma: 2.0, mb: 1.0, I1: 0.0667,
+      I2: 0.0225, g: 0.0}
+path:
+  start: [0.55, 0.0]
+  segments:
+    - arc: {center: [0.40, 0.0], sweep_deg: 360}
+  tolerance: 1.0e-4
+limits: {velocity: [3.0, 5.0], acceleration: [10.0, 20.0]}
+)";
+
+void run(benchmark::State& state, const std::string& yaml, const io::Overrides& overrides = {}) {
+  const io::Config config = io::parse_config(yaml, "benchmark", ".", overrides);
+  const Result result = bench::plan_repeatedly(state, config.problem, config.method);
+  state.counters["grid"] = static_cast<double>(result.motion.law.s.size());
+  state.counters["path_rounds"] = result.path_refinements;
+}
+
+void BM_PickPlaceOptimal(benchmark::State& state) { run(state, kPickPlace); }
+void BM_PickPlaceJerk(benchmark::State& state) {
+  run(state, kPickPlace, {"limits.jerk=[500, 800]"});
+}
+void BM_RectangleOptimal(benchmark::State& state) { run(state, kRectangle); }
+void BM_LiftOptimal(benchmark::State& state) { run(state, kLift); }
+void BM_CircleOptimal(benchmark::State& state) { run(state, kCircle); }
+
+BENCHMARK(BM_PickPlaceOptimal)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PickPlaceJerk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RectangleOptimal)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LiftOptimal)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CircleOptimal)->Unit(benchmark::kMillisecond);
+
+}  // namespace
