@@ -27,7 +27,12 @@ Vec2 bias_torques(const ArmParams& arm, const Vec2& phi, const Vec2& dphi) {
 }
 
 Vec2 inverse_dynamics(const ArmParams& arm, const Vec2& phi, const Vec2& dphi, const Vec2& ddphi) {
-  return mass_matrix(arm, phi) * ddphi + bias_torques(arm, phi, dphi);
+  // One set of coefficients for M ddphi and the bias (mass_matrix and
+  // bias_torques would each take the sines and cosines again).
+  const auto a = dynamics_coefficients(arm, phi);
+  const Vec2 bias(-a.a13 * (2.0 * dphi[0] + dphi[1]) * dphi[1] + a.a14 * arm.g,
+                  a.a13 * dphi[0] * dphi[0] + a.a24 * arm.g);
+  return Vec2(a.a11 * ddphi[0] + a.a12 * ddphi[1], a.a12 * ddphi[0] + a.a22 * ddphi[1]) + bias;
 }
 
 Vec2 forward_dynamics(const ArmParams& arm, const Vec2& phi, const Vec2& dphi, const Vec2& tau) {

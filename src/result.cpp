@@ -83,10 +83,12 @@ Vec2 continuous_max(const Motion& m, F f) {
         candidates.push_back({i, j, tq[k > 0 ? k - 1 : 0], tq[std::min(k + 1, last)], b + rise});
       }
   }
-  // Only a peak that can reach the largest sample can raise the maximum: the
-  // others are not searched (most pieces' peaks lie far below it).
+  // Only a peak that can rise above the largest sample can raise the maximum:
+  // the others are not searched (most pieces' peaks lie far below it, and a
+  // component that is zero throughout, such as the tip speed's second, has a
+  // "peak" at every sample).
   for (const PeakCandidate& c : candidates) {
-    if (c.reach < peak[c.joint]) continue;
+    if (c.reach <= peak[c.joint]) continue;
     const auto g = [&](double t) {
       m.on_piece(c.piece, t, s);
       return std::abs(f(s, t)[c.joint]);

@@ -20,11 +20,24 @@ SquaredProfile::SquaredProfile(const SpeedProfile& profile,
 StageConstraints::StageConstraints(const Problem& problem, const JointPath& path,
                                    const std::vector<std::size_t>& knot_grid, OptimalWorkspace& ws)
     : problem_(problem), path_(path), ws_(ws), n_(ws.points.size() - 1) {
+  // The stage midpoints once per grid, not once per check round: the torque
+  // check interpolates A, B and g through them.
+  const bool torque = problem_.limits.torque.has_value();
+  ws_.mid_points.resize(torque ? n_ : 0);
+  for (std::size_t i = 0; torque && i < n_; ++i)
+    ws_.mid_points[i] = path_point(problem_.arm, path_, grid(i).piece, mid_s(i));
   // Tip arc length and mid-stage path speed (only the profile and the cap need them).
   ws_.sigma.assign(n_ + 1, 0.0);
   ws_.mid_w.assign(n_, 0.0);
-  if (problem_.profile || problem_.speed_limit)
+  if ((problem_.profile || problem_.speed_limit) && torque) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      ws_.mid_w[i] = ws_.mid_points[i].w;
+      ws_.sigma[i + 1] = simpson_arc_step(ws_.sigma[i], step(i), grid(i).w, ws_.mid_w[i],
+                                          grid(i + 1).w);
+    }
+  } else if (problem_.profile || problem_.speed_limit) {
     tip_arc_length(problem_.arm, path_, ws_.points, ws_.mid_w, ws_.sigma);
+  }
   if (problem_.profile) {
     std::vector<double> knot_sigma(knot_grid.size());
     for (std::size_t k = 0; k < knot_grid.size(); ++k) knot_sigma[k] = ws_.sigma[knot_grid[k]];

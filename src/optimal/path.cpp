@@ -103,7 +103,7 @@ void tip_arc_length(const ArmParams& arm, const JointPath& path,
   for (std::size_t i = 0; i < n; ++i) {
     const double step = points[i + 1].s - points[i].s;
     mid_w[i] = path_point(arm, path, points[i].piece, 0.5 * (points[i].s + points[i + 1].s)).w;
-    sigma[i + 1] = sigma[i] + step * (points[i].w + 4.0 * mid_w[i] + points[i + 1].w) / 6.0;
+    sigma[i + 1] = simpson_arc_step(sigma[i], step, points[i].w, mid_w[i], points[i + 1].w);
   }
 }
 

@@ -49,6 +49,12 @@ bool refine_grid(const ArmParams& arm, const JointPath& path, double fine_step,
                  const std::function<bool(std::size_t)>& binding, std::vector<PathPoint>& points,
                  std::vector<PathPoint>& scratch);
 
+/// The tip arc length at the end of a stage of length `step` from `sigma0` at its
+/// start, by Simpson's rule on the path speeds at its start, middle and end.
+inline double simpson_arc_step(double sigma0, double step, double w0, double wm, double w1) {
+  return sigma0 + step * (w0 + 4.0 * wm + w1) / 6.0;
+}
+
 /// Path speed at the stage midpoints and tip arc length at the grid points, by
 /// Simpson's rule on each stage.
 void tip_arc_length(const ArmParams& arm, const JointPath& path,

@@ -49,6 +49,12 @@ void check_profile_moves(const Problem& input) {
                        "between them"};
 }
 
+// The quadratic interpolation of A, B and g over a stage errs by the cube of
+// the joint motion on it (about 1e-8 relative on the tests' grids, where a
+// stage turns a joint by a few milliradians): the stage maxima are widened by
+// this much so that a dense sampling of the motion never finds more.
+constexpr double kStageTorqueMargin = 1e-5;  // relative
+
 void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalWorkspace& ws,
                    Result& result, OptimalSolution& plan) {
   const auto& arm = input.arm;
@@ -106,6 +112,15 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
     result.maxima.acceleration = result.maxima.acceleration.cwiseMax(c.acceleration);
     if (input.profile)
       plan.max_profile_excess = std::max(plan.max_profile_excess, c.profile_excess);
+  }
+  if (input.limits.torque) {
+    // The torque maxima from the stage checks, which interpolate A, B and g
+    // between exact path points a stage apart, and gravity alone at rest before
+    // the start and after the end: a dense sampling of the motion's torque
+    // (nine inverse dynamics a stage) would cost five times the whole plan.
+    Vec2 torque = stages->grid(0).g.cwiseAbs().cwiseMax(stages->grid(stages->stages()).g.cwiseAbs());
+    for (const auto& c : ws.checks) torque = torque.cwiseMax(c.torque);
+    result.maxima.torque = torque * (1.0 + kStageTorqueMargin);
   }
   plan.limit_ratio = worst;
   report_profile(*stages, ws, plan, result);

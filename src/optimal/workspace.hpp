@@ -22,6 +22,7 @@ namespace twolink::detail {
 struct OptimalWorkspace {
   std::vector<PathPoint> points, refined;  // grid points
   std::vector<double> mid_w;               // path speed at the stage midpoints
+  std::vector<PathPoint> mid_points;       // the stage midpoints, with torque limits only
   std::vector<double> sigma;               // tip arc length at the grid points [m]
   std::vector<double> cap;                 // bound on x at the grid points, untightened
   std::vector<double> c3;                  // c[0] of each stage's spline piece, per joint
