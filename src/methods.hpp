@@ -32,6 +32,10 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PaperWorksp
 void plan_optimal(const Problem& problem, const OptimalOptions& options, OptimalMethodWorkspace& ws,
                   Result& result);
 
+/// The time-optimal method's joint path phi(s) through the knots alone
+/// (MethodEntry::plan_path): the time law is a placeholder, s for t.
+void plan_optimal_path(const Problem& problem, Result& result);
+
 /// The table entries of the built-in methods (src/paper/entry.cpp, src/optimal/entry.cpp).
 MethodEntry paper_method_entry();
 MethodEntry optimal_method_entry();

@@ -69,26 +69,38 @@ void plan_branch(const Problem& problem, const MethodOptions& options, const Met
   if (problem.arc_length_profile || (problem.profile && problem.speed_limit))
     rewritten = capped(detail::with_knot_profile(problem));
   const Problem& p = rewritten ? *rewritten : problem;
-  if (p.geometry) {
-    // The optimal method's tip path is phi(s), which no time law changes: the
-    // refinement needs the time-optimal law alone, and the jerk-limited solve (up
-    // to seconds a plan) runs once, on the refined knots, not in every round.
-    const bool jerk_once = options.method == Method::optimal && p.limits.jerk;
-    const detail::PlanMethod jerk_free = [&](const Problem& q, Result& r) {
-      Problem free = q;
-      free.limits.jerk.reset();
-      method(free, r);
+  if (p.geometry && entry.plan_path) {
+    // The method's tip path does not depend on its time law (the optimal
+    // method's phi(s)): the refinement measures the joint path alone, and the
+    // time law (up to seconds a plan with jerk limits) is planned once, on the
+    // refined knots, not in every round.
+    const detail::PlanMethod path_only = [&](const Problem& q, Result& r) {
+      detail::check_stop("between the refinement rounds of the geometric path");
+      entry.plan_path(q, r);
     };
-    detail::plan_on_geometry(p, jerk_once ? jerk_free : method, detail::check_position_limits,
-                             result);
-    if (!jerk_once || result.status.code == StatusCode::infeasible) return;
-    Problem refined = result.problem;
-    refined.limits.jerk = p.limits.jerk;
+    // A path beyond the position limits: the planned motion names where and when.
+    const auto check_round = [&](const Result& r) {
+      try {
+        detail::check_position_limits(r);
+      } catch (const detail::PositionLimitError&) {
+        Result planned;
+        method(r.problem, planned);
+        detail::check_position_limits(planned);
+        throw;
+      }
+    };
+    detail::plan_on_geometry(p, path_only, check_round, result);
+    const Problem refined = result.problem;
     const auto deviation = result.max_path_deviation;
     const int rounds = result.path_refinements;
     method(refined, result);
+    if (result.status.code == StatusCode::infeasible) return;
     result.max_path_deviation = deviation;
     result.path_refinements = rounds;
+    return;
+  }
+  if (p.geometry) {
+    detail::plan_on_geometry(p, method, detail::check_position_limits, result);
     return;
   }
   method(p, result);

@@ -107,6 +107,12 @@ struct MethodEntry {
   /// InputError on invalid input; may leave result.status infeasible or
   /// not_converged with nothing planned.
   std::function<void(const Problem&, const MethodOptions&, MethodWorkspace*, Result&)> plan;
+  /// Optional, for a method whose joint path does not depend on its time law:
+  /// the problem's joint path alone (result.problem, knot_angles and
+  /// motion.path, with a placeholder time law). The refinement of a geometric
+  /// path, which measures the path only, then plans the time law once, on the
+  /// refined knots, instead of in every round.
+  std::function<void(const Problem&, Result&)> plan_path;
   /// The method's workspace (nullptr: it needs none).
   std::function<std::unique_ptr<MethodWorkspace>()> make_workspace;
   /// Throws InputError naming the first invalid option.

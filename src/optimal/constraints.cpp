@@ -32,8 +32,8 @@ StageConstraints::StageConstraints(const Problem& problem, const JointPath& path
   if ((problem_.profile || problem_.speed_limit) && torque) {
     for (std::size_t i = 0; i < n_; ++i) {
       ws_.mid_w[i] = ws_.mid_points[i].w;
-      ws_.sigma[i + 1] = simpson_arc_step(ws_.sigma[i], step(i), grid(i).w, ws_.mid_w[i],
-                                          grid(i + 1).w);
+      ws_.sigma[i + 1] =
+          simpson_arc_step(ws_.sigma[i], step(i), grid(i).w, ws_.mid_w[i], grid(i + 1).w);
     }
   } else if (problem_.profile || problem_.speed_limit) {
     tip_arc_length(problem_.arm, path_, ws_.points, ws_.mid_w, ws_.sigma);

@@ -37,7 +37,8 @@ double stage_torque_peak(const PathPoint& p0, const PathPoint& pm, const PathPoi
   const auto a = quadratic(p0.A[j], pm.A[j], p1.A[j]);
   const auto b = quadratic(p0.B[j], pm.B[j], p1.B[j]);
   const auto g = quadratic(p0.g[j], pm.g[j], p1.g[j]);
-  const std::array<double, 4> t = {a[0] * u + b[0] * x0 + g[0], a[1] * u + b[1] * x0 + b[0] * X + g[1],
+  const std::array<double, 4> t = {a[0] * u + b[0] * x0 + g[0],
+                                   a[1] * u + b[1] * x0 + b[0] * X + g[1],
                                    a[2] * u + b[2] * x0 + b[1] * X + g[2], b[2] * X};
   const auto tau = [&](double r) { return std::abs(((t[3] * r + t[2]) * r + t[1]) * r + t[0]); };
   double peak = std::max(tau(0.0), tau(1.0));
@@ -115,8 +116,8 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
     // The reported maximum: the interpolated torque's exact peak on the stage
     // (the sampled one above decides the tightening, as it always has).
     if (lim.torque)
-      c.torque[j] = std::max(t_max, stage_torque_peak(p0, ws.mid_points[i], p1, j, u, x0,
-                                                      2.0 * u * d));
+      c.torque[j] =
+          std::max(t_max, stage_torque_peak(p0, ws.mid_points[i], p1, j, u, x0, 2.0 * u * d));
     c.velocity_ratio = std::max(c.velocity_ratio, v_max / lim.velocity[j]);
     c.acceleration_ratio = std::max(c.acceleration_ratio, a_max / lim.acceleration[j]);
     if (lim.torque) c.torque_ratio = std::max(c.torque_ratio, t_max / (*lim.torque)[j]);

@@ -133,6 +133,7 @@ MethodEntry optimal_method_entry() {
               Result& result) {
     plan_optimal(problem, options.optimal, static_cast<OptimalMethodWorkspace&>(*ws), result);
   };
+  e.plan_path = plan_optimal_path;
   e.make_workspace = [] { return std::make_unique<OptimalMethodWorkspace>(); };
   e.validate_options = [](const MethodOptions& options) { validate(options.optimal); };
   e.option_keys = {"optimal"};

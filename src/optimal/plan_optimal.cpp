@@ -118,7 +118,8 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
     // between exact path points a stage apart, and gravity alone at rest before
     // the start and after the end: a dense sampling of the motion's torque
     // (nine inverse dynamics a stage) would cost five times the whole plan.
-    Vec2 torque = stages->grid(0).g.cwiseAbs().cwiseMax(stages->grid(stages->stages()).g.cwiseAbs());
+    Vec2 torque =
+        stages->grid(0).g.cwiseAbs().cwiseMax(stages->grid(stages->stages()).g.cwiseAbs());
     for (const auto& c : ws.checks) torque = torque.cwiseMax(c.torque);
     result.maxima.torque = torque * (1.0 + kStageTorqueMargin);
   }
@@ -140,6 +141,18 @@ void nothing_planned(const Problem& problem, const OptimalOptions& options, Stat
 }
 
 }  // namespace
+
+void plan_optimal_path(const Problem& problem, Result& result) {
+  result = Result{};
+  result.method = Method::optimal;
+  result.problem = problem;
+  result.knot_angles = inverse_kinematics(problem.arm, problem.knots, problem.elbow);
+  std::vector<double> knot_s;
+  JointPath path;
+  build_path(problem.knots, result.knot_angles, knot_s, path);
+  result.motion = Motion::in_time(path);
+  result.duration = result.motion.duration();
+}
 
 void plan_optimal(const Problem& problem, const OptimalOptions& options, OptimalMethodWorkspace& ws,
                   Result& result) {
