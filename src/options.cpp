@@ -2,6 +2,7 @@
 
 #include "check.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace twolink {
@@ -34,6 +35,9 @@ void validate(const OptimalOptions& options) {
   if (options.max_refinements < 0)
     throw InputError("optimal.max_refinements must be non-negative, got " +
                      std::to_string(options.max_refinements));
+  if (!(options.jerk.time_limit > 0.0) || !std::isfinite(options.jerk.time_limit))
+    throw InputError("optimal.jerk.time_limit must be a positive, finite time in seconds, got " +
+                     detail::num(options.jerk.time_limit) + " s");
 }
 
 }  // namespace twolink

@@ -41,6 +41,9 @@ twolink_add_test(test_jerk)
 
 twolink_add_test(test_jerk_limits)
 
+twolink_add_test(test_jerk_corpus)
+target_link_libraries(test_jerk_corpus PRIVATE twolink_io)
+
 twolink_add_test(test_ipm support/counting_new.cpp)
 # The interior point is internal (src/jerk/ipm.hpp).
 target_include_directories(test_ipm PRIVATE ${PROJECT_SOURCE_DIR}/src)

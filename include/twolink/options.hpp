@@ -43,6 +43,14 @@ struct OptimalOptions {
   /// limit between grid points, solve again". Bounded, so it never loops
   /// forever; the result's status tells the outcome.
   int max_refinements = 4;
+  /// Options of the jerk-limited solve (limits.jerk given), `optimal.jerk`.
+  struct Jerk {
+    /// [s] wall time (steady clock) the whole jerk-limited plan may take: the
+    /// jerk-free pass, every solve and every tightening round. A plan that
+    /// reaches it ends StatusCode::not_converged, its message saying how far it
+    /// got (the law of the last finished round, or none).
+    double time_limit = 2.0;
+  } jerk;
 };
 
 /// Most grid stages asked for: a grid point costs about 0.5 KB and 30 us, so a
@@ -52,7 +60,8 @@ inline constexpr int kMaxOptimalStages = 1'000'000;
 inline constexpr double kMaxRefinedStages = 8e6;
 
 /// Throws InputError unless 1 <= min_stages <= kMaxOptimalStages, refine_factor >= 1,
-/// min_stages x refine_factor <= kMaxRefinedStages and max_refinements >= 0.
+/// min_stages x refine_factor <= kMaxRefinedStages, max_refinements >= 0 and
+/// jerk.time_limit is positive and finite.
 void validate(const OptimalOptions& options);
 /// Throws InputError naming the first invalid option.
 void validate(const PaperOptions& options);

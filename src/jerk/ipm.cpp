@@ -60,6 +60,7 @@ const char* describe(Failure f) {
     case Failure::iteration_limit: return "iteration limit";
     case Failure::no_inertia: return "no inertia correction worked";
     case Failure::line_search: return "line search failed";
+    case Failure::time_limit: return "stopped at the time limit";
   }
   return "unknown failure";
 }
@@ -340,6 +341,10 @@ void Ipm::solve(const Iterate& start, const JerkSolverSettings& options, const I
       failure_ = Failure::iteration_limit;
       break;
     }
+    if (options.past_deadline()) {
+      failure_ = Failure::time_limit;
+      break;
+    }
     barrier_terms();
     assemble(x_, lam_, y_, sigma_x_, sigma_s_);
     for (std::size_t r = 0; r < mi_; ++r) qres_[r] = ci_[r] - s_[r];
@@ -372,7 +377,7 @@ void solve_ipm(const Problem& problem, const Grid& grid, const Tightening& tight
   // From the feasible start: a small barrier parameter first (fewest iterations
   // on path H), Ipopt's default where that stalls.
   ipm.solve(start, settings, nullptr, kColdMu, out);
-  if (out.status != JerkSolverStatus::not_converged) return;
+  if (out.status != JerkSolverStatus::not_converged || settings.past_deadline()) return;
   const int spent = out.iterations;
   ipm.solve(start, settings, nullptr, kDefaultMu, out);
   out.iterations += spent;

@@ -32,7 +32,7 @@ double fraction_to_boundary(const std::vector<double>& v, const std::vector<doub
 double push_inside(double value, double lo, double hi, double push);
 
 /// Why a solve stopped short of convergence.
-enum class Failure { none, invalid_number, iteration_limit, no_inertia, line_search };
+enum class Failure { none, invalid_number, iteration_limit, no_inertia, line_search, time_limit };
 
 class Ipm {
  public:

@@ -15,6 +15,7 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -37,9 +38,10 @@ constexpr double kWarmPush = 1e-6;  // how far a warm start is moved inside its 
 class Transcription : public Ipopt::TNLP {
  public:
   Transcription(const Problem& problem, const Grid& grid, const Tightening& tightening,
-                const Iterate& start, double time_scale, const Multipliers* warm)
-      : grid_(grid), tight_(tightening), start_(start), warm_(warm), n_(grid.stages()),
-        torque_(problem.limits.torque.has_value()),
+                const Iterate& start, double time_scale, const Multipliers* warm,
+                std::chrono::steady_clock::time_point deadline)
+      : deadline_(deadline), grid_(grid), tight_(tightening), start_(start), warm_(warm),
+        n_(grid.stages()), torque_(problem.limits.torque.has_value()),
         length_(grid.nodes.back().s - grid.nodes.front().s), time_(time_scale),
         path_(grid, length_, time_) {
     const double T = time_;
@@ -272,11 +274,12 @@ class Transcription : public Ipopt::TNLP {
   }
 
   // Ipopt cannot be unwound by an exception: it is asked to stop, and the
-  // caller's check_stop after the solve ends the plan.
+  // caller's check_stop after the solve ends the plan (or the deadline's
+  // USER_REQUESTED_STOP the solve).
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
                              Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    return !twolink::detail::stop_requested();
+    return !twolink::detail::stop_requested() && std::chrono::steady_clock::now() <= deadline_;
   }
 
   void finalize_solution(Ipopt::SolverReturn s, Index n, const Number* x, const Number* z_l,
@@ -305,6 +308,7 @@ class Transcription : public Ipopt::TNLP {
     return static_cast<Index>(kStageRows * n_ + node_rows() * (i - 1));
   }
 
+  const std::chrono::steady_clock::time_point deadline_;
   const Grid& grid_;
   const Tightening& tight_;
   const Iterate& start_;
@@ -326,6 +330,7 @@ std::string describe(Ipopt::SolverReturn s) {
     case Ipopt::RESTORATION_FAILURE: return "Ipopt: restoration phase failed";
     case Ipopt::DIVERGING_ITERATES: return "Ipopt: iterates diverging";
     case Ipopt::ERROR_IN_STEP_COMPUTATION: return "Ipopt: error in step computation";
+    case Ipopt::USER_REQUESTED_STOP: return "Ipopt: stopped at the time limit";
     case Ipopt::INVALID_NUMBER_DETECTED:
       return "Ipopt: invalid number in the NLP function or derivative";
     default: return "Ipopt: failed (status " + std::to_string(static_cast<int>(s)) + ")";
@@ -343,7 +348,7 @@ void solve_nlp(const Problem& problem, const Grid& grid, const Tightening& tight
   static std::mutex ipopt_mutex;
   const std::lock_guard lock(ipopt_mutex);
   Ipopt::SmartPtr<Transcription> nlp =
-      new Transcription(problem, grid, tightening, start, time_scale, warm);
+      new Transcription(problem, grid, tightening, start, time_scale, warm, settings.deadline);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");

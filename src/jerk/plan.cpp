@@ -233,7 +233,10 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
     log.run(out, [&](NlpOutcome& o) {
       solve_ipm(problem, grid, tight, ws.start, time_scale, settings, nullptr, ws.ipm, o);
     });
-  if (out.status == JerkSolverStatus::not_converged) {
+  const auto time_limit_text = [&] {
+    return "optimal.jerk.time_limit (" + num(options.jerk.time_limit) + " s) reached";
+  };
+  if (out.status == JerkSolverStatus::not_converged && !settings.past_deadline()) {
     if (!kIpoptBuiltIn)
       throw detail::NotConverged{"jerk-limited solver: the interior point did not converge (" +
                                  out.message + ") and the Ipopt fallback is not built in " +
@@ -242,6 +245,12 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
       solve_nlp(problem, grid, tight, ws.start, time_scale, settings, nullptr, o);
     });
   }
+  if (out.status == JerkSolverStatus::not_converged && settings.past_deadline())
+    throw detail::NotConverged{"jerk-limited solver: " + time_limit_text() +
+                               " in the first solve (" + out.message + "; " +
+                               std::to_string(log.interior_point + log.ipopt) +
+                               " iterations): no motion returned; raise optimal.jerk.time_limit, "
+                               "or plan with larger jerk limits"};
   if (out.x.h.size() != n)
     throw detail::NotConverged{"jerk-limited solver: " + out.message + " (no solution returned)"};
   double defect = make_law(grid, out.x, r.law);
@@ -253,6 +262,11 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
     const auto [most, over] = worst_of(ws.checks);
     ratio = most;
     if (!over || r.refinements == options.max_refinements) break;
+    if (settings.past_deadline()) {
+      stalled = "; " + time_limit_text() + " before tightening round " +
+                std::to_string(r.refinements + 1) + ", the law of the round before is kept";
+      break;
+    }
     tighten(problem, ws.checks, tight);
     // Warm start with the last multipliers; where that stalls, Ipopt from the
     // last point alone (about twice the iterations, but robust).
@@ -265,16 +279,20 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
       log.run(next, [&](NlpOutcome& o) {
         solve_ipm(problem, grid, tight, out.x, time_scale, warm, &out.duals, ws.ipm, o);
       });
-    if (next.status == JerkSolverStatus::not_converged && !out.multipliers.empty())
+    // Past the deadline no fallback runs: the round has failed.
+    const auto retry = [&] {
+      return next.status == JerkSolverStatus::not_converged && !settings.past_deadline();
+    };
+    if (retry() && !out.multipliers.empty())
       log.run(next, [&](NlpOutcome& o) {
         solve_nlp(problem, grid, tight, out.x, time_scale, warm, &out.multipliers, o);
       });
-    if (next.status == JerkSolverStatus::not_converged && kIpoptBuiltIn) {
+    if (retry() && kIpoptBuiltIn) {
       const Multipliers none;
       log.run(next, [&](NlpOutcome& o) {
         solve_nlp(problem, grid, tight, out.x, time_scale, settings, &none, o);
       });
-    } else if (next.status == JerkSolverStatus::not_converged) {
+    } else if (retry()) {
       // Without Ipopt: the interior point once more from the last point, without
       // the multipliers that stalled it.
       log.run(next, [&](NlpOutcome& o) {
@@ -286,6 +304,7 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
     if (next.x.h.size() != n || next.status == JerkSolverStatus::not_converged) {
       // Keep the last law; its checks stand (and decide the status).
       stalled = "; tightening round " + std::to_string(r.refinements + 1) + " stopped (" +
+                (settings.past_deadline() ? time_limit_text() + ": " : std::string()) +
                 next.message + "), the law of the round before is kept";
       break;
     }
@@ -300,6 +319,8 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
   r.iterations = out.solver == JerkSolver::ipopt ? log.ipopt : log.interior_point;
   r.solve_time_s = log.seconds;
   r.round_stopped = !stalled.empty();
+  r.timed_out =
+      settings.past_deadline() && (r.round_stopped || r.status == JerkSolverStatus::not_converged);
   if (r.law.t.back() > kMaxJerkDuration)
     throw InputError("limits.jerk (" + num(jerk_limit[0]) + ", " + num(jerk_limit[1]) +
                      " rad/s^3) too small: the motion would take " + num(r.law.t.back()) +

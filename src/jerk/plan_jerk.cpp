@@ -60,6 +60,7 @@ void report_jerk_profile(const Problem& problem, const jerk::Grid& grid, Optimal
 }  // namespace
 
 JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions& options,
+                                   std::chrono::steady_clock::time_point deadline,
                                    jerk::JerkWorkspace& ws, OptimalSolution& plan, Result& result) {
   const ArmParams& arm = problem.arm;
   // The tip-speed bound as a function of s: the profile through the jerk-free
@@ -70,10 +71,11 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
     const double cap = problem.speed_limit.value_or(std::numeric_limits<double>::infinity());
     return problem.profile ? std::min(plan.profile_bound(*problem.profile, s), cap) : cap;
   };
-  const jerk::JerkLimitedResult& r =
-      jerk::plan_jerk_limited(arm, plan.path, problem.limits, *problem.limits.jerk,
-                              problem.profile || problem.speed_limit ? &bound : nullptr, options,
-                              jerk::JerkSolverSettings{}, ws);
+  jerk::JerkSolverSettings settings;
+  settings.deadline = deadline;
+  const jerk::JerkLimitedResult& r = jerk::plan_jerk_limited(
+      arm, plan.path, problem.limits, *problem.limits.jerk,
+      problem.profile || problem.speed_limit ? &bound : nullptr, options, settings, ws);
   const jerk::Grid& grid = ws.grid;
 
   const std::size_t n = grid.stages();
@@ -131,7 +133,7 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
   plan.profile_shortfalls.clear();
   plan.max_profile_excess = 0.0;
   if (problem.profile) report_jerk_profile(problem, grid, plan, result);
-  return {r.max_jerk, r.max_torque, r.round_stopped};
+  return {r.max_jerk, r.max_torque, r.round_stopped, r.timed_out};
 }
 
 }  // namespace twolink::detail

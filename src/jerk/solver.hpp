@@ -27,6 +27,7 @@
 #include <twolink/spline.hpp>
 
 #include <array>
+#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
@@ -51,6 +52,10 @@ struct JerkSolverSettings {
   /// Solve with the dedicated interior point (src/jerk/ipm.cpp) and use Ipopt
   /// only where it does not converge; false: Ipopt alone.
   bool interior_point = true;
+  /// Every solve stops (not converged) once the steady clock passes this; the
+  /// default, the clock's largest time, never.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  bool past_deadline() const { return std::chrono::steady_clock::now() > deadline; }
 };
 
 /// Solver outcome, never silent: limits_ok says whether the continuous result
@@ -88,6 +93,7 @@ struct JerkLimitedResult {
   double solve_time_s = 0.0;                       // [s] wall time of every solve (steady clock)
   int refinements = 0;                             // tightening rounds used
   bool round_stopped = false;       // a tightening round failed: the law is the round's before
+  bool timed_out = false;           // the deadline ended the solves (solver_message says where)
   std::size_t stages = 0;           // grid stages
   double jerk_free_estimate = 0.0;  // [s] duration of the internal jerk-free bound
 };

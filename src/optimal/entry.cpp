@@ -100,8 +100,12 @@ MethodReport report(const Result& r, double) {
 
 void read_options(const OptionReader& in, MethodOptions& options) {
   if (!in.has("optimal")) return;
-  in.only_keys("optimal", {"min_stages", "refine_factor", "max_refinements"});
+  in.only_keys("optimal", {"min_stages", "refine_factor", "max_refinements", "jerk"});
   OptimalOptions& o = options.optimal;
+  if (in.has("optimal.jerk")) {
+    in.only_keys("optimal.jerk", {"time_limit"});
+    if (in.has("optimal.jerk.time_limit")) o.jerk.time_limit = in.number("optimal.jerk.time_limit");
+  }
   if (in.has("optimal.min_stages")) o.min_stages = in.integer("optimal.min_stages");
   if (in.has("optimal.refine_factor")) o.refine_factor = in.integer("optimal.refine_factor");
   if (in.has("optimal.max_refinements")) o.max_refinements = in.integer("optimal.max_refinements");

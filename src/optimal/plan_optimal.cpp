@@ -20,6 +20,7 @@
 #include "stop.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -128,6 +129,10 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
   build_waypoints(*stages, ws, plan);
 }
 
+// A longer time limit is none: past about 290 years the steady clock's
+// nanoseconds overflow, so the deadline is capped at a year.
+constexpr double kLongestTimeLimit = 3.2e7;  // [s]
+
 // A result without a plan, with its status.
 void nothing_planned(const Problem& problem, const OptimalOptions& options, Status status,
                      Result& result) {
@@ -162,10 +167,15 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
   result.problem = problem;
   OptimalSolution solution;
   std::optional<JerkStageMaxima> jerk_maxima;
+  // The jerk-limited plan's time limit counts from here: the jerk-free pass too.
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(std::min(options.jerk.time_limit, kLongestTimeLimit)));
   try {
     solve_optimal(problem, options, ws.optimal, result, solution);
     if (problem.limits.jerk)
-      jerk_maxima = solve_jerk_limited(problem, options, ws.jerk, solution, result);
+      jerk_maxima = solve_jerk_limited(problem, options, deadline, ws.jerk, solution, result);
   } catch (const Infeasible& e) {
     nothing_planned(problem, options, {StatusCode::infeasible, e.message}, result);
     return;
@@ -185,9 +195,15 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
   }
   finish_limit_checks(result, kOptimalLimitTolerance);
   const bool stuck = jerk_maxima && jerk_maxima->round_stopped && !result.checks.all_hold();
-  if (jerk && (!jerk->converged || stuck)) {
+  const bool timed_out = jerk_maxima && jerk_maxima->timed_out;
+  if (jerk && (!jerk->converged || stuck || timed_out)) {
     std::string message = "jerk-limited solve not converged: " + jerk->solver_message;
-    if (stuck) message += ", and that law exceeds a limit";
+    if (timed_out)
+      message += "; the motion returned takes " + num(result.duration) + " s (" +
+                 num(jerk->jerk_free_duration) + " s without jerk limits) and " +
+                 (result.checks.all_hold() ? "keeps every limit" : "exceeds a limit");
+    else if (stuck)
+      message += ", and that law exceeds a limit";
     if (!result.status.ok()) message += "; " + result.status.message;
     result.status = {StatusCode::not_converged, std::move(message)};
   }
