@@ -7,8 +7,15 @@ benchmark of each given twolink_bench binary under callgrind, counts the
 instructions inside twolink::Planner::plan and the calls to it, and prints
 instructions per plan (and the ratio to the first binary).
 
-    tools/bench_instructions.py [--function NAME] BENCHMARK BINARY [BINARY...]
+    tools/bench_instructions.py [--function NAME] BENCHMARK[,BENCHMARK...] BINARY [BINARY...]
     tools/bench_instructions.py BM_OptimalPaper61 old/bench/twolink_bench build/bench/twolink_bench
+    tools/bench_instructions.py BM_OptimalH61,BM_OptimalTorqueH61,BM_PickPlaceOptimal \
+        old/bench/twolink_bench build/bench/twolink_bench
+
+Any row of twolink_bench that plans through the counted function works, the
+geometric and jerk-limited rows too (one plan of those takes up to a second
+under callgrind). A row that a binary does not have (an older build) is
+reported as absent, and the ratios then refer to the first binary that has it.
 
 --function  the planning function counted (default twolink::Planner::plan); an
             older build planned through another, e.g. twolink::plan_optimal
@@ -20,6 +27,13 @@ import re
 import subprocess
 import sys
 import tempfile
+
+def has_benchmark(binary, benchmark):
+    listed = subprocess.run([binary, "--benchmark_list_tests=true",
+                             "--benchmark_filter=^" + benchmark + "$"],
+                            capture_output=True, text=True)
+    return listed.returncode == 0 and benchmark in listed.stdout.split()
+
 
 def instructions_per_plan(binary, benchmark, function):
     plan = function + "("
@@ -56,13 +70,17 @@ def main():
         function, args = args[1], args[2:]
     if len(args) < 2:
         sys.exit(__doc__)
-    benchmark, binaries = args[0], args[1:]
-    first = None
-    for binary in binaries:
-        per_plan, calls = instructions_per_plan(binary, benchmark, function)
-        first = first or per_plan
-        print(f"{benchmark}  {per_plan / 1e6:9.3f} M instructions per plan ({calls} plans)"
-              f"  x{per_plan / first:.3f}  {binary}")
+    benchmarks, binaries = [b for b in args[0].split(",") if b], args[1:]
+    for benchmark in benchmarks:
+        first = None
+        for binary in binaries:
+            if not has_benchmark(binary, benchmark):
+                print(f"{benchmark}  absent from {binary}")
+                continue
+            per_plan, calls = instructions_per_plan(binary, benchmark, function)
+            first = first or per_plan
+            print(f"{benchmark}  {per_plan / 1e6:9.3f} M instructions per plan ({calls} plans)"
+                  f"  x{per_plan / first:.3f}  {binary}")
 
 
 if __name__ == "__main__":
