@@ -181,7 +181,11 @@ void bind_problem(py::module_& m) {
       .def_readwrite("refine_factor", &OptimalOptions::refine_factor,
                      "Split factor of binding stages")
       .def_readwrite("max_refinements", &OptimalOptions::max_refinements,
-                     "Rounds of continuous check and tightening");
+                     "Rounds of continuous check and tightening")
+      .def_property(
+          "jerk_time_limit", [](const OptimalOptions& o) { return o.jerk.time_limit; },
+          [](OptimalOptions& o, double seconds) { o.jerk.time_limit = seconds; },
+          "[s] wall time of the whole jerk-limited plan (optimal.jerk.time_limit)");
   copyable(oo);
   py::class_<MethodOptions> mo(m, "MethodOptions", "The method and the options of every method.");
   mo.def(py::init<>())

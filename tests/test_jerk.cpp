@@ -57,10 +57,18 @@ Problem path_h(int knots = 61) {
   return paper_problem(std::move(tips));
 }
 
+// The cases with a speed profile or torque limits need the Ipopt fallback,
+// which takes seconds here (2-4 s CPU under a loaded build machine): past the
+// default optimal.jerk.time_limit. What these tests check is the limits and the
+// convergence, so they give the solve time; the corpus test
+// (test_jerk_corpus.cpp) keeps the default.
+constexpr double kFallbackTimeLimit = 120.0;  // [s]
+
 MethodOptions optimal(int min_stages = OptimalOptions{}.min_stages) {
   MethodOptions o;
   o.method = Method::optimal;
   o.optimal.min_stages = min_stages;
+  o.optimal.jerk.time_limit = kFallbackTimeLimit;
   return o;
 }
 

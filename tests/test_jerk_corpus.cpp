@@ -135,9 +135,9 @@ class PickPlaceJerk : public ::testing::TestWithParam<double> {};
 
 TEST_P(PickPlaceJerk, ConvergesOnItsGeometry) {
   const double jerk = GetParam();
-  io::Config c = io::parse_config(kPickPlace, "pick-and-place", ".",
-                                  {"limits.jerk=[" + std::to_string(jerk) + ", " +
-                                   std::to_string(1.6 * jerk) + "]"});
+  io::Config c = io::parse_config(
+      kPickPlace, "pick-and-place", ".",
+      {"limits.jerk=[" + std::to_string(jerk) + ", " + std::to_string(1.6 * jerk) + "]"});
   const Result r = plan(c.problem, c.method);
   expect_converged(r);
   ASSERT_TRUE(r.max_path_deviation);
@@ -235,9 +235,8 @@ TEST(JerkCorpus, RandomTasksEndWithAnHonestStatus) {
 // A time limit shorter than the jerk-free pass alone: the first solve stops at
 // once, and the plan ends not_converged, naming the option, with no motion.
 TEST(JerkCorpus, TimeLimitEndsThePlanSayingWhatWasReached) {
-  io::Config c =
-      io::parse_config(kPickPlace, "pick-and-place", ".",
-                       {"limits.jerk=[500, 800]", "optimal.jerk.time_limit=1.0e-6"});
+  io::Config c = io::parse_config(kPickPlace, "pick-and-place", ".",
+                                  {"limits.jerk=[500, 800]", "optimal.jerk.time_limit=1.0e-6"});
   EXPECT_DOUBLE_EQ(c.method.optimal.jerk.time_limit, 1e-6);
   const Result r = plan(c.problem, c.method);
   EXPECT_EQ(r.status.code, StatusCode::not_converged);

@@ -43,9 +43,17 @@ Problem path_h() {
   return p;
 }
 
+// The cases with a speed profile or torque limits need the Ipopt fallback,
+// which takes seconds here (2-4 s CPU under a loaded build machine): past the
+// default optimal.jerk.time_limit. What these tests check is the limits and the
+// convergence, so they give the solve time; the corpus test
+// (test_jerk_corpus.cpp) keeps the default.
+constexpr double kFallbackTimeLimit = 120.0;  // [s]
+
 Result plan_optimal(const Problem& p) {
   MethodOptions o;
   o.method = Method::optimal;
+  o.optimal.jerk.time_limit = kFallbackTimeLimit;
   return plan(p, o);
 }
 

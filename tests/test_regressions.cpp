@@ -139,6 +139,8 @@ TEST(Regression, UnconvergedJerkSolveWhoseStagesDoNotJoinReturnsNoMotion) {
   options.optimal.min_stages = 1;
   options.optimal.refine_factor = 1;
   options.optimal.max_refinements = 0;
+  // Ipopt's failure on this input, not the time limit, is what is pinned.
+  options.optimal.jerk.time_limit = 120.0;
   Planner planner;
   Result result;
   const Status status = planner.plan(p, options, result);

@@ -187,6 +187,13 @@ def test_jerk_solve_report():
     assert j["iterations"] == (j["interior_point_iterations"] if j["solver"] == "interior_point"
                                else j["ipopt_iterations"]) > 0
     assert j["solve_time_s"] > 0.0
+    # A time limit shorter than the jerk-free pass ends the plan at its first solve.
+    c = twolink.load_config(path_h)
+    assert c.method.optimal.jerk_time_limit == 2.0
+    c.method.optimal.jerk_time_limit = 1e-6
+    stopped = twolink.plan(c)
+    assert stopped.status.code == twolink.StatusCode.not_converged
+    assert "optimal.jerk.time_limit (1e-06 s) reached" in stopped.status.message
 
 
 def test_result_vocabulary():

@@ -126,6 +126,7 @@ class OptimalOptions:
     min_stages: int
     refine_factor: int
     max_refinements: int
+    jerk_time_limit: float
     def __init__(self) -> None: ...
     def copy(self) -> OptimalOptions: ...
 
