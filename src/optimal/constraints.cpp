@@ -20,12 +20,11 @@ SquaredProfile::SquaredProfile(const SpeedProfile& profile,
 StageConstraints::StageConstraints(const Problem& problem, const JointPath& path,
                                    const std::vector<std::size_t>& knot_grid, OptimalWorkspace& ws)
     : problem_(problem), path_(path), ws_(ws), n_(ws.points.size() - 1) {
-  // The stage midpoints once per grid, not once per check round: the torque
-  // check interpolates A, B and g through them.
+  // The stage midpoints, once per grid and not once per check round, where the
+  // torque check needs them; here already where the tip arc length needs them too.
   const bool torque = problem_.limits.torque.has_value();
-  ws_.mid_points.resize(torque ? n_ : 0);
-  for (std::size_t i = 0; torque && i < n_; ++i)
-    ws_.mid_points[i] = path_point(problem_.arm, path_, grid(i).piece, mid_s(i));
+  ws_.mid_points.clear();
+  if (torque && (problem_.profile || problem_.speed_limit)) add_mid_points();
   // Tip arc length and mid-stage path speed (only the profile and the cap need them).
   ws_.sigma.assign(n_ + 1, 0.0);
   ws_.mid_w.assign(n_, 0.0);
@@ -56,6 +55,14 @@ StageConstraints::StageConstraints(const Problem& problem, const JointPath& path
   ws_.x.resize(n_ + 1);
   ws_.u.resize(n_);
   ws_.checks.resize(n_);
+}
+
+void StageConstraints::add_mid_points() const {
+  // push_back, not resize: a resize would first zero every point.
+  ws_.mid_points.clear();
+  ws_.mid_points.reserve(n_);
+  for (std::size_t i = 0; i < n_; ++i)
+    ws_.mid_points.push_back(path_point(problem_.arm, path_, grid(i).piece, mid_s(i)));
 }
 
 double StageConstraints::base_x_cap(std::size_t k) const {

@@ -93,7 +93,14 @@ class StageConstraints {
     return static_cast<int>(count);
   }
 
+  // The stage midpoints into ws.mid_points, for the torque check: the grid the
+  // passes solve first is refined before it is checked, so it never needs them.
+  void need_mid_points() const {
+    if (ws_.mid_points.size() != n_) add_mid_points();
+  }
+
  private:
+  void add_mid_points() const;
   double base_x_cap(std::size_t k) const;
 
   const Problem& problem_;

@@ -25,11 +25,11 @@ constexpr int kExcessBits = 20;
 // A row within this fraction of its range from a bound counts as holding with equality.
 constexpr double kActiveRow = 1e-6;
 
-// max |tau_j| over a stage whose A, B and g are the quadratics through their
-// values at its ends and middle (p0, pm, p1) and x = x0 + X r, r in [0, 1]: the
-// torque is then a cubic in r, extreme at r = 0, r = 1 or a root of its slope.
-double stage_torque_peak(const PathPoint& p0, const PathPoint& pm, const PathPoint& p1, int j,
-                         double u, double x0, double X) {
+// tau_j over a stage whose A, B and g are the quadratics through their values
+// at its ends and middle (p0, pm, p1) and x = x0 + X r, r in [0, 1]: a cubic in
+// r, its coefficients t0 + t1 r + t2 r^2 + t3 r^3.
+std::array<double, 4> stage_torque(const PathPoint& p0, const PathPoint& pm, const PathPoint& p1,
+                                   int j, double u, double x0, double X) {
   // A quadratic's coefficients q0 + q1 r + q2 r^2 from its values at 0, 1/2, 1.
   const auto quadratic = [](double v0, double vm, double v1) {
     return std::array<double, 3>{v0, -3.0 * v0 + 4.0 * vm - v1, 2.0 * v0 - 4.0 * vm + 2.0 * v1};
@@ -37,10 +37,17 @@ double stage_torque_peak(const PathPoint& p0, const PathPoint& pm, const PathPoi
   const auto a = quadratic(p0.A[j], pm.A[j], p1.A[j]);
   const auto b = quadratic(p0.B[j], pm.B[j], p1.B[j]);
   const auto g = quadratic(p0.g[j], pm.g[j], p1.g[j]);
-  const std::array<double, 4> t = {a[0] * u + b[0] * x0 + g[0],
-                                   a[1] * u + b[1] * x0 + b[0] * X + g[1],
-                                   a[2] * u + b[2] * x0 + b[1] * X + g[2], b[2] * X};
-  const auto tau = [&](double r) { return std::abs(((t[3] * r + t[2]) * r + t[1]) * r + t[0]); };
+  return {a[0] * u + b[0] * x0 + g[0], a[1] * u + b[1] * x0 + b[0] * X + g[1],
+          a[2] * u + b[2] * x0 + b[1] * X + g[2], b[2] * X};
+}
+
+double cubic_abs(const std::array<double, 4>& t, double r) {
+  return std::abs(((t[3] * r + t[2]) * r + t[1]) * r + t[0]);
+}
+
+// max |t0 + t1 r + t2 r^2 + t3 r^3| on [0, 1]: at an end or a root of its slope.
+double cubic_peak(const std::array<double, 4>& t) {
+  const auto tau = [&](double r) { return cubic_abs(t, r); };
   double peak = std::max(tau(0.0), tau(1.0));
   // Roots of t1 + 2 t2 r + 3 t3 r^2, in the form free of cancellation.
   const double qa = 3.0 * t[3], qb = 2.0 * t[2], qc = t[1];
@@ -99,25 +106,16 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
     // their values at the stage's ends and middle, at kStageChecks + 1 points.
     // Without torque limits nothing reads it.
     double t_max = 0.0;
-    for (int q = 0; lim.torque && q <= kStageChecks; ++q) {
-      const PathPoint& pm = ws.mid_points[i];
-      const double r = static_cast<double>(q) / kStageChecks;
-      const double l0 = (2.0 * r - 1.0) * (r - 1.0), lm = 4.0 * r * (1.0 - r),
-                   l1 = r * (2.0 * r - 1.0);
-      const auto at = [&](const Vec2& v0, const Vec2& vm, const Vec2& v1) {
-        return l0 * v0[j] + lm * vm[j] + l1 * v1[j];
-      };
-      const double xr = x0 + 2.0 * u * d * r;
-      t_max = std::max(t_max, std::abs(at(p0.A, pm.A, p1.A) * u + at(p0.B, pm.B, p1.B) * xr +
-                                       at(p0.g, pm.g, p1.g)));
+    if (lim.torque) {
+      const auto t = stage_torque(p0, ws.mid_points[i], p1, j, u, x0, 2.0 * u * d);
+      for (int q = 0; q <= kStageChecks; ++q)
+        t_max = std::max(t_max, cubic_abs(t, static_cast<double>(q) / kStageChecks));
+      // The reported maximum: the cubic's exact peak on the stage (the samples
+      // decide the tightening, as they always have).
+      c.torque[j] = std::max(t_max, cubic_peak(t));
     }
     c.velocity[j] = v_max;
     c.acceleration[j] = a_max;
-    // The reported maximum: the interpolated torque's exact peak on the stage
-    // (the sampled one above decides the tightening, as it always has).
-    if (lim.torque)
-      c.torque[j] =
-          std::max(t_max, stage_torque_peak(p0, ws.mid_points[i], p1, j, u, x0, 2.0 * u * d));
     c.velocity_ratio = std::max(c.velocity_ratio, v_max / lim.velocity[j]);
     c.acceleration_ratio = std::max(c.acceleration_ratio, a_max / lim.acceleration[j]);
     if (lim.torque) c.torque_ratio = std::max(c.torque_ratio, t_max / (*lim.torque)[j]);
@@ -180,6 +178,7 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
 }
 
 double check(const StageConstraints& stages, OptimalWorkspace& ws) {
+  if (stages.problem().limits.torque) stages.need_mid_points();
   double worst = 0.0;
   for (std::size_t i = 0; i < stages.stages(); ++i) {
     ws.checks[i] = check_stage(stages, ws, i);

@@ -10,7 +10,8 @@
 
 namespace twolink::detail {
 
-/// The continuous maxima of stage i of the law in ws.x, ws.u.
+/// The continuous maxima of stage i of the law in ws.x, ws.u (with torque
+/// limits, once check() has made the stage midpoints).
 StageCheck check_stage(const StageConstraints& stages, const OptimalWorkspace& ws, std::size_t i);
 
 /// Every stage's check into ws.checks; returns the largest joint-limit ratio.
