@@ -121,12 +121,12 @@ py::object to_python(const ReportValue& v) {
     py::object operator()(const ReportValue::Array& a) const {
       py::list out;
       for (const auto& e : a) out.append(to_python(e));
-      return std::move(out);
+      return out;  // moved implicitly into the py::object
     }
     py::object operator()(const ReportValue::Object& o) const {
       py::dict out;
       for (const auto& [key, value] : o) out[py::str(key)] = to_python(value);
-      return std::move(out);
+      return out;
     }
   };
   return std::visit(Visit{}, v.value);

@@ -44,6 +44,9 @@ target_link_libraries(test_payload_range PRIVATE twolink_io nlohmann_json::nlohm
 
 twolink_add_test(test_jerk_limits)
 
+twolink_add_test(test_jerk_corpus)
+target_link_libraries(test_jerk_corpus PRIVATE twolink_io)
+
 twolink_add_test(test_ipm support/counting_new.cpp)
 # The interior point is internal (src/jerk/ipm.hpp).
 target_include_directories(test_ipm PRIVATE ${PROJECT_SOURCE_DIR}/src)

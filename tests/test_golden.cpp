@@ -191,8 +191,8 @@ TEST_P(Golden, OutputsMatchThePinnedRelease) {
   compare(golden, actual, c.name);
 }
 
-INSTANTIATE_TEST_SUITE_P(Examples, Golden, ::testing::ValuesIn(kCases), [](const auto& info) {
-  std::string n = info.param.name;
+INSTANTIATE_TEST_SUITE_P(Examples, Golden, ::testing::ValuesIn(kCases), [](const auto& case_info) {
+  std::string n = case_info.param.name;
   for (char& ch : n)
     if (ch == '-') ch = '_';
   return n;

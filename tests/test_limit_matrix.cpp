@@ -195,6 +195,6 @@ TEST_P(LimitMatrix, SpeedProfileIsImposedOrFollowed) {
 
 INSTANTIATE_TEST_SUITE_P(BothMethods, LimitMatrix,
                          ::testing::Values(Method::paper, Method::optimal),
-                         [](const auto& info) { return info.param.name(); });
+                         [](const auto& case_info) { return case_info.param.name(); });
 
 }  // namespace

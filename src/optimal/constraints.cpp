@@ -24,11 +24,23 @@ StageConstraints::StageConstraints(const Problem& problem, const JointPath& path
     payload_shift_ = {range->lightest - problem_.arm.mb, range->heaviest - problem_.arm.mb};
     payload_ends_ = 2;
   }
+  // The stage midpoints, once per grid and not once per check round, where the
+  // torque check needs them; here already where the tip arc length needs them too.
+  const bool torque = problem_.limits.torque.has_value();
+  ws_.mid_points.clear();
+  if (torque && (problem_.profile || problem_.speed_limit)) add_mid_points();
   // Tip arc length and mid-stage path speed (only the profile and the cap need them).
   ws_.sigma.assign(n_ + 1, 0.0);
   ws_.mid_w.assign(n_, 0.0);
-  if (problem_.profile || problem_.speed_limit)
+  if ((problem_.profile || problem_.speed_limit) && torque) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      ws_.mid_w[i] = ws_.mid_points[i].w;
+      ws_.sigma[i + 1] =
+          simpson_arc_step(ws_.sigma[i], step(i), grid(i).w, ws_.mid_w[i], grid(i + 1).w);
+    }
+  } else if (problem_.profile || problem_.speed_limit) {
     tip_arc_length(problem_.arm, path_, ws_.points, ws_.mid_w, ws_.sigma);
+  }
   if (problem_.profile) {
     std::vector<double> knot_sigma(knot_grid.size());
     for (std::size_t k = 0; k < knot_grid.size(); ++k) knot_sigma[k] = ws_.sigma[knot_grid[k]];
@@ -47,6 +59,14 @@ StageConstraints::StageConstraints(const Problem& problem, const JointPath& path
   ws_.x.resize(n_ + 1);
   ws_.u.resize(n_);
   ws_.checks.resize(n_);
+}
+
+void StageConstraints::add_mid_points() const {
+  // push_back, not resize: a resize would first zero every point.
+  ws_.mid_points.clear();
+  ws_.mid_points.reserve(n_);
+  for (std::size_t i = 0; i < n_; ++i)
+    ws_.mid_points.push_back(path_point(problem_.arm, path_, grid(i).piece, mid_s(i)));
 }
 
 double StageConstraints::base_x_cap(std::size_t k) const {

@@ -24,6 +24,50 @@ constexpr int kStageChecks = 8;
 constexpr int kExcessBits = 20;
 // A row within this fraction of its range from a bound counts as holding with equality.
 constexpr double kActiveRow = 1e-6;
+
+// tau_j over a stage whose A, B and g are the quadratics through their values
+// at its ends and middle (p0, pm, p1) and x = x0 + X r, r in [0, 1]: a cubic in
+// r, its coefficients t0 + t1 r + t2 r^2 + t3 r^3. With the tip payload dm [kg]
+// more than arm.mb (the torque is affine in it: PathPoint::Ap, Bp, gp).
+std::array<double, 4> stage_torque(const PathPoint& p0, const PathPoint& pm, const PathPoint& p1,
+                                   int j, double u, double x0, double X, double dm) {
+  // A quadratic's coefficients q0 + q1 r + q2 r^2 from its values at 0, 1/2, 1.
+  const auto quadratic = [](double v0, double vm, double v1) {
+    return std::array<double, 3>{v0, -3.0 * v0 + 4.0 * vm - v1, 2.0 * v0 - 4.0 * vm + 2.0 * v1};
+  };
+  const auto shifted = [dm, j](const Vec2& v, const Vec2& per_kg) { return v[j] + dm * per_kg[j]; };
+  const auto a = quadratic(shifted(p0.A, p0.Ap), shifted(pm.A, pm.Ap), shifted(p1.A, p1.Ap));
+  const auto b = quadratic(shifted(p0.B, p0.Bp), shifted(pm.B, pm.Bp), shifted(p1.B, p1.Bp));
+  const auto g = quadratic(shifted(p0.g, p0.gp), shifted(pm.g, pm.gp), shifted(p1.g, p1.gp));
+  return {a[0] * u + b[0] * x0 + g[0], a[1] * u + b[1] * x0 + b[0] * X + g[1],
+          a[2] * u + b[2] * x0 + b[1] * X + g[2], b[2] * X};
+}
+
+double cubic_abs(const std::array<double, 4>& t, double r) {
+  return std::abs(((t[3] * r + t[2]) * r + t[1]) * r + t[0]);
+}
+
+// max |t0 + t1 r + t2 r^2 + t3 r^3| on [0, 1]: at an end or a root of its slope.
+double cubic_peak(const std::array<double, 4>& t) {
+  const auto tau = [&](double r) { return cubic_abs(t, r); };
+  double peak = std::max(tau(0.0), tau(1.0));
+  // Roots of t1 + 2 t2 r + 3 t3 r^2, in the form free of cancellation.
+  const double qa = 3.0 * t[3], qb = 2.0 * t[2], qc = t[1];
+  const auto take = [&](double r) {
+    if (r > 0.0 && r < 1.0) peak = std::max(peak, tau(r));
+  };
+  if (qa == 0.0) {
+    if (qb != 0.0) take(-qc / qb);
+    return peak;
+  }
+  const double disc = qb * qb - 4.0 * qa * qc;
+  if (disc < 0.0) return peak;
+  const double h = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+  if (h != 0.0) take(qc / h);
+  take(h / qa);
+  return peak;
+}
+
 }  // namespace
 
 TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const OptimalWorkspace& ws,
@@ -31,7 +75,6 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
   const auto& lim = stages.problem().limits;
   const PathPoint& p0 = stages.grid(i);
   const PathPoint& p1 = stages.grid(i + 1);
-  const PathPoint pm = path_point(stages.problem().arm, stages.path(), p0.piece, stages.mid_s(i));
   const double d = stages.step(i), x0 = ws.x[i], u = ws.u[i];
   StageCheck c;
   for (int j = 0; j < 2; ++j) {
@@ -63,25 +106,25 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
     }
     // Torque, not polynomial in s: A, B and g from the quadratics through
     // their values at the stage's ends and middle, at kStageChecks + 1 points.
+    // Without torque limits nothing reads it.
     double t_max = 0.0;
-    for (int q = 0; q <= kStageChecks; ++q) {
-      const double r = static_cast<double>(q) / kStageChecks;
-      const double l0 = (2.0 * r - 1.0) * (r - 1.0), lm = 4.0 * r * (1.0 - r),
-                   l1 = r * (2.0 * r - 1.0);
-      const auto at = [&](const Vec2& v0, const Vec2& vm, const Vec2& v1) {
-        return l0 * v0[j] + lm * vm[j] + l1 * v1[j];
-      };
-      const double xr = x0 + 2.0 * u * d * r;
-      const double tau =
-          at(p0.A, pm.A, p1.A) * u + at(p0.B, pm.B, p1.B) * xr + at(p0.g, pm.g, p1.g);
-      const double per_kg =
-          at(p0.Ap, pm.Ap, p1.Ap) * u + at(p0.Bp, pm.Bp, p1.Bp) * xr + at(p0.gp, pm.gp, p1.gp);
-      for (std::size_t e = 0; e < stages.payload_ends(); ++e)
-        t_max = std::max(t_max, std::abs(tau + stages.payload_shift(e) * per_kg));
+    if (lim.torque) {
+      // At every payload the rows bound: arm.mb, or both ends of a range.
+      c.torque[j] = 0.0;
+      for (std::size_t e = 0; e < stages.payload_ends(); ++e) {
+        const auto t =
+            stage_torque(p0, ws.mid_points[i], p1, j, u, x0, 2.0 * u * d, stages.payload_shift(e));
+        double sampled = 0.0;
+        for (int q = 0; q <= kStageChecks; ++q)
+          sampled = std::max(sampled, cubic_abs(t, static_cast<double>(q) / kStageChecks));
+        t_max = std::max(t_max, sampled);
+        // The reported maximum: the cubic's exact peak on the stage (the samples
+        // decide the tightening, as they always have).
+        c.torque[j] = std::max({c.torque[j], sampled, cubic_peak(t)});
+      }
     }
     c.velocity[j] = v_max;
     c.acceleration[j] = a_max;
-    c.torque[j] = t_max;
     c.velocity_ratio = std::max(c.velocity_ratio, v_max / lim.velocity[j]);
     c.acceleration_ratio = std::max(c.acceleration_ratio, a_max / lim.acceleration[j]);
     if (lim.torque) c.torque_ratio = std::max(c.torque_ratio, t_max / (*lim.torque)[j]);
@@ -144,6 +187,7 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
 }
 
 double check(const StageConstraints& stages, OptimalWorkspace& ws) {
+  if (stages.problem().limits.torque) stages.need_mid_points();
   double worst = 0.0;
   for (std::size_t i = 0; i < stages.stages(); ++i) {
     ws.checks[i] = check_stage(stages, ws, i);

@@ -20,6 +20,7 @@
 #include "stop.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -48,6 +49,12 @@ void check_profile_moves(const Problem& input) {
                        "]): the tip may not move there; give the profile a positive speed "
                        "between them"};
 }
+
+// The quadratic interpolation of A, B and g over a stage errs by the cube of
+// the joint motion on it (about 1e-8 relative on the tests' grids, where a
+// stage turns a joint by a few milliradians): the stage maxima are widened by
+// this much so that a dense sampling of the motion never finds more.
+constexpr double kStageTorqueMargin = 1e-5;  // relative
 
 void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalWorkspace& ws,
                    Result& result, OptimalSolution& plan) {
@@ -107,10 +114,24 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
     if (input.profile)
       plan.max_profile_excess = std::max(plan.max_profile_excess, c.profile_excess);
   }
+  if (input.limits.torque) {
+    // The torque maxima from the stage checks, which interpolate A, B and g
+    // between exact path points a stage apart, and gravity alone at rest before
+    // the start and after the end: a dense sampling of the motion's torque
+    // (nine inverse dynamics a stage) would cost five times the whole plan.
+    Vec2 torque =
+        stages->grid(0).g.cwiseAbs().cwiseMax(stages->grid(stages->stages()).g.cwiseAbs());
+    for (const auto& c : ws.checks) torque = torque.cwiseMax(c.torque);
+    result.maxima.torque = torque * (1.0 + kStageTorqueMargin);
+  }
   plan.limit_ratio = worst;
   report_profile(*stages, ws, plan, result);
   build_waypoints(*stages, ws, plan);
 }
+
+// A longer time limit is none: past about 290 years the steady clock's
+// nanoseconds overflow, so the deadline is capped at a year.
+constexpr double kLongestTimeLimit = 3.2e7;  // [s]
 
 // A result without a plan, with its status.
 void nothing_planned(const Problem& problem, const OptimalOptions& options, Status status,
@@ -126,6 +147,18 @@ void nothing_planned(const Problem& problem, const OptimalOptions& options, Stat
 
 }  // namespace
 
+void plan_optimal_path(const Problem& problem, Result& result) {
+  result = Result{};
+  result.method = Method::optimal;
+  result.problem = problem;
+  result.knot_angles = inverse_kinematics(problem.arm, problem.knots, problem.elbow);
+  std::vector<double> knot_s;
+  JointPath path;
+  build_path(problem.knots, result.knot_angles, knot_s, path);
+  result.motion = Motion::in_time(path);
+  result.duration = result.motion.duration();
+}
+
 void plan_optimal(const Problem& problem, const OptimalOptions& options, OptimalMethodWorkspace& ws,
                   Result& result) {
   validate(options);
@@ -139,10 +172,15 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
   result.problem = problem;
   OptimalSolution solution;
   std::optional<JerkStageMaxima> jerk_maxima;
+  // The jerk-limited plan's time limit counts from here: the jerk-free pass too.
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(std::min(options.jerk.time_limit, kLongestTimeLimit)));
   try {
     solve_optimal(problem, options, ws.optimal, result, solution);
     if (problem.limits.jerk)
-      jerk_maxima = solve_jerk_limited(problem, options, ws.jerk, solution, result);
+      jerk_maxima = solve_jerk_limited(problem, options, deadline, ws.jerk, solution, result);
   } catch (const Infeasible& e) {
     nothing_planned(problem, options, {StatusCode::infeasible, e.message}, result);
     return;
@@ -162,9 +200,15 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
   }
   finish_limit_checks(result, kOptimalLimitTolerance);
   const bool stuck = jerk_maxima && jerk_maxima->round_stopped && !result.checks.all_hold();
-  if (jerk && (!jerk->converged || stuck)) {
+  const bool timed_out = jerk_maxima && jerk_maxima->timed_out;
+  if (jerk && (!jerk->converged || stuck || timed_out)) {
     std::string message = "jerk-limited solve not converged: " + jerk->solver_message;
-    if (stuck) message += ", and that law exceeds a limit";
+    if (timed_out)
+      message += "; the motion returned takes " + num(result.duration) + " s (" +
+                 num(jerk->jerk_free_duration) + " s without jerk limits) and " +
+                 (result.checks.all_hold() ? "keeps every limit" : "exceeds a limit");
+    else if (stuck)
+      message += ", and that law exceeds a limit";
     if (!result.status.ok()) message += "; " + result.status.message;
     result.status = {StatusCode::not_converged, std::move(message)};
   }
