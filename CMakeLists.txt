@@ -116,6 +116,10 @@ add_library(twolink
   src/result.cpp
   src/planner.cpp
   src/stop.cpp
+  src/program/join.cpp
+  src/program/joined_report.cpp
+  src/program/stop_corners.cpp
+  src/program/plan_program.cpp
   src/simulation/simulate.cpp
   src/jerk/grid.cpp src/jerk/ipm.cpp src/jerk/ipm_step.cpp src/jerk/ipm_blocks.cpp src/jerk/ipm_kkt.cpp src/jerk/check.cpp src/jerk/plan.cpp
   src/jerk/seven_segment.cpp src/jerk/start.cpp src/jerk/plan_jerk.cpp)

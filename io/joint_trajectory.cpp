@@ -71,7 +71,7 @@ struct Selector {
     p.positions = positions;
     p.velocities = s.dphi;
     p.accelerations = s.ddphi;
-    p.effort = inverse_dynamics(r.problem.arm, p.positions, p.velocities, p.accelerations);
+    p.effort = inverse_dynamics(r.arm_at(p.t), p.positions, p.velocities, p.accelerations);
     return p;
   }
 

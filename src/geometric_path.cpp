@@ -302,4 +302,19 @@ std::vector<double> GeometricPath::corners() const {
   return out;
 }
 
+GeometricPath GeometricPath::between(double from, double to) const {
+  // Segment ends and knots computed as sums of lengths may differ in the last bits.
+  constexpr double kSameArcLength = 1e-12;  // relative to the path length
+  const double eps = kSameArcLength * std::max(1.0, length());
+  GeometricPath out;
+  for (std::size_t k = 0; k < segments_.size(); ++k)
+    if (starts_[k] >= from - eps && starts_[k + 1] <= to + eps) out.add(segments_[k]);
+  for (std::size_t i = 0; i < knots_.size(); ++i)
+    if (knot_sigma_[i] >= from - eps && knot_sigma_[i] <= to + eps) {
+      out.knots_.push_back(knots_[i]);
+      out.knot_sigma_.push_back(std::clamp(knot_sigma_[i] - from, 0.0, out.length()));
+    }
+  return out;
+}
+
 }  // namespace twolink

@@ -2,6 +2,7 @@
 #include <twolink/problem.hpp>
 
 #include "methods.hpp"
+#include "program/joined.hpp"
 
 #include <deque>
 #include <mutex>
@@ -60,7 +61,7 @@ struct Registry {
   std::deque<MethodEntry> entries;
   Registry() {
     for (auto make : {detail::paper_method_entry, detail::optimal_method_entry})
-      entries.push_back(make());
+      entries.push_back(detail::with_joined_parts(make()));
   }
 };
 
@@ -90,7 +91,7 @@ void register_method(MethodEntry entry) {
   for (const auto& e : r.entries)
     if (e.method == entry.method)
       throw InputError("register_method: a method named '" + name + "' is registered already");
-  r.entries.push_back(std::move(entry));
+  r.entries.push_back(detail::with_joined_parts(std::move(entry)));
 }
 
 const MethodEntry& method_entry(const Method& method) {

@@ -3,6 +3,8 @@
 #include "methods.hpp"
 #include "path_refinement.hpp"
 #include "position_limits.hpp"
+#include "program/joined.hpp"
+#include "program/stop_corners.hpp"
 #include "stop.hpp"
 
 #include <algorithm>
@@ -56,6 +58,32 @@ Problem capped(Problem p) {
   return p;
 }
 
+void plan_branch(const Problem& problem, const MethodOptions& options, const MethodEntry& entry,
+                 MethodWorkspace* ws, Result& result);
+
+// A path with stop corners: each part between them planned from rest to rest as
+// a problem of its own, then the parts joined. False when there is no corner.
+bool plan_stop_corners(const Problem& p, const MethodOptions& options, const MethodEntry& entry,
+                       MethodWorkspace* ws, Result& result) {
+  std::vector<Problem> pieces = detail::split_at_stop_corners(p);
+  if (pieces.empty()) return false;
+  std::vector<detail::JoinPart> parts;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    Result part;
+    plan_branch(pieces[k], options, entry, ws, part);
+    if (!part.has_motion()) {
+      result = std::move(part);
+      result.status.message = "part " + std::to_string(k + 1) + " of " +
+                              std::to_string(pieces.size()) +
+                              " (between stop corners): " + result.status.message;
+      return true;
+    }
+    parts.push_back({std::move(part), 0.0});
+  }
+  detail::join_parts(std::move(parts), p, false, result);
+  return true;
+}
+
 // One elbow branch: the profile by knot, the geometry's refinement, the
 // position limits on the executed path.
 void plan_branch(const Problem& problem, const MethodOptions& options, const MethodEntry& entry,
@@ -69,6 +97,7 @@ void plan_branch(const Problem& problem, const MethodOptions& options, const Met
   if (problem.arc_length_profile || (problem.profile && problem.speed_limit))
     rewritten = capped(detail::with_knot_profile(problem));
   const Problem& p = rewritten ? *rewritten : problem;
+  if (plan_stop_corners(p, options, entry, ws, result)) return;
   if (p.geometry) {
     // The optimal method's tip path is phi(s), which no time law changes: the
     // refinement needs the time-optimal law alone, and the jerk-limited solve (up

@@ -125,9 +125,19 @@ JointState Result::state(double t) const {
   return s;
 }
 
+std::size_t Result::move_at(double t) const {
+  std::size_t k = 0;
+  while (k + 1 < moves.size() && t >= moves[k + 1].t_start) ++k;
+  return k;
+}
+
+const ArmParams& Result::arm_at(double t) const {
+  return moves.empty() ? problem.arm : moves[move_at(t)].arm;
+}
+
 Vec2 Result::torque(double t) const {
   const JointState s = state(t);
-  return inverse_dynamics(problem.arm, s.phi, s.dphi, s.ddphi);
+  return inverse_dynamics(arm_at(t), s.phi, s.dphi, s.ddphi);
 }
 
 Vec2 Result::tip(double t) const { return forward_kinematics(problem.arm, state(t).phi); }
@@ -145,12 +155,13 @@ std::optional<double> Result::profile_speed(double t) const {
 Vec2 Result::max_torque() const {
   if (maxima.torque) return *maxima.torque;
   if (!has_motion()) return Vec2::Zero();
-  const auto torque = [this](const JointState& s, double) {
-    return inverse_dynamics(problem.arm, s.phi, s.dphi, s.ddphi);
+  const auto torque = [this](const JointState& s, double t) {
+    return inverse_dynamics(arm_at(t), s.phi, s.dphi, s.ddphi);
   };
   // Before the start and after the end the arm holds still: gravity alone.
-  const Vec2 at_rest =
-      torque(state(-1.0), 0.0).cwiseAbs().cwiseMax(torque(state(duration + 1.0), 0.0).cwiseAbs());
+  const Vec2 at_rest = torque(state(-1.0), -1.0)
+                           .cwiseAbs()
+                           .cwiseMax(torque(state(duration + 1.0), duration + 1.0).cwiseAbs());
   // Torque is not polynomial on a piece: a peak narrower than the sampling can
   // rise a little above the refined samples, so its bound is widened more.
   constexpr double kTorqueMargin = 1e-5;  // relative
@@ -221,7 +232,7 @@ std::vector<Sample> sample(const Result& result, double rate) {
     q.tip = forward_kinematics(arm, s.phi);
     q.speed = tip_velocity(arm, s.phi, s.dphi).norm();
     if (entry) q.profile_speed = entry->profile_speed(result, t);
-    q.tau = inverse_dynamics(arm, s.phi, s.dphi, s.ddphi);
+    q.tau = inverse_dynamics(result.arm_at(t), s.phi, s.dphi, s.ddphi);
     samples.push_back(q);
   }
   return samples;

@@ -169,6 +169,29 @@ CubicSpline CubicSpline::hermite(std::vector<double> x, std::vector<double> y,
   return out;
 }
 
+CubicSpline CubicSpline::from_pieces(std::vector<double> x,
+                                     std::vector<std::array<double, 4>> coefficients) {
+  if (coefficients.empty() || coefficients.size() + 1 != x.size())
+    throw InputError("spline: " + std::to_string(x.size()) + " breakpoints for " +
+                     std::to_string(coefficients.size()) + " pieces");
+  CubicSpline out;
+  out.y_.reserve(x.size());
+  out.slopes_.reserve(x.size());
+  for (const auto& c : coefficients) {
+    for (double v : c) detail::require_finite("spline coefficient", v);
+    out.y_.push_back(c[3]);
+    out.slopes_.push_back(c[2]);
+  }
+  const auto& last = coefficients.back();
+  const double h = x[x.size() - 1] - x[x.size() - 2];
+  out.y_.push_back(((last[0] * h + last[1]) * h + last[2]) * h + last[3]);
+  out.slopes_.push_back((3.0 * last[0] * h + 2.0 * last[1]) * h + last[2]);
+  detail::check_spline_data(x, out.y_);
+  out.x_ = std::move(x);
+  out.c_ = std::move(coefficients);
+  return out;
+}
+
 void CubicSpline::build_coefficients() {
   const std::size_t pieces = x_.size() - 1;
   c_.resize(pieces);

@@ -70,6 +70,9 @@ class GeometricPath {
   /// Arc length of each corner: a segment end where the tangent turns by more
   /// than kCornerAngle.
   std::vector<double> corners() const;
+  /// The segments from arc length `from` to `to` (both segment ends, e.g. corners)
+  /// as a path of their own from arc length 0, with the knots that lie on them.
+  GeometricPath between(double from, double to) const;
 
   const std::vector<Segment>& segments() const { return segments_; }
   /// The initial knots and their arc lengths (same size, increasing arc length).

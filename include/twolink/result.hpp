@@ -14,6 +14,7 @@
 #include <any>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace twolink {
@@ -46,6 +47,24 @@ struct LimitChecks {
   bool all_hold() const;
 };
 
+/// One move of a program (program.hpp) on the result's timeline: its motion runs
+/// from t_start to t_end, then the arm rests for `dwell`; the next move starts
+/// after that (or at t_end, inside the blend, when the two are blended).
+struct MoveRecord {
+  std::size_t index = 0;  // from 0
+  double t_start = 0.0;   // [s]
+  double t_end = 0.0;     // [s]
+  double dwell = 0.0;     // [s] at rest after t_end
+  ArmParams arm;          // the arm during the move: arm.mb is its payload [kg]
+  /// The limit the move comes nearest to, as its configuration key ("limits.velocity",
+  /// "speed_limit", ...) with the joint where it has one: "limits.torque[1]".
+  std::string binding_limit;
+  /// [m] the move's tip distance from its geometric path; nullopt without one.
+  std::optional<double> max_path_deviation;
+
+  double duration() const { return t_end - t_start; }  // [s]
+};
+
 class Result {
  public:
   Method method = Method::paper;
@@ -66,11 +85,18 @@ class Result {
   std::optional<double> max_path_deviation;
   /// Rounds of "plan, measure, insert knots" the geometry needed (0: none).
   int path_refinements = 0;
+  /// A program's moves in time order (program.hpp); empty for a single move.
+  std::vector<MoveRecord> moves;
   /// What the method computed beyond the common result (PaperDetails for the
   /// paper's method, OptimalDetails for the optimal one): details<T>().
   std::any details;
 
   bool has_motion() const { return !motion.empty(); }
+  /// The arm at time t [s]: problem.arm, or in a program the arm (payload) of the
+  /// move under way or resting at t (the later one at a boundary).
+  const ArmParams& arm_at(double t) const;
+  /// Index into `moves` of the move under way or resting at t; 0 for a single move.
+  std::size_t move_at(double t) const;
   /// The method's own details, or nullptr when they are of another type.
   template <class T>
   const T* details_as() const {

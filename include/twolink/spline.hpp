@@ -60,6 +60,12 @@ class CubicSpline {
   /// when the slopes come from a spline solve, as in JointTrajectory.
   static CubicSpline hermite(std::vector<double> x, std::vector<double> y,
                              std::vector<double> slopes);
+  /// The piecewise cubic of the given pieces (scipy's coefficient order, piece i
+  /// in u = x - x_i), as they are: no continuity is imposed, so a joined path may
+  /// have a kink where two plans meet. x strictly increasing, one piece fewer.
+  /// knot_slopes() are the pieces' slopes at their starts (the last piece's at its end).
+  static CubicSpline from_pieces(std::vector<double> x,
+                                 std::vector<std::array<double, 4>> coefficients);
 
   /// The derivative of order `derivative` (0..3) at x.
   double operator()(double x, int derivative = 0) const;

@@ -14,6 +14,7 @@
 #include <twolink/planner.hpp>
 #include <twolink/problem.hpp>
 #include <twolink/profile.hpp>
+#include <twolink/program.hpp>
 #include <twolink/report.hpp>
 #include <twolink/result.hpp>
 #include <twolink/scaling.hpp>

@@ -1,0 +1,123 @@
+#include <twolink/planner.hpp>
+#include <twolink/program.hpp>
+
+#include "check.hpp"
+#include "position_limits.hpp"
+#include "program/joined.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace twolink {
+
+using detail::num;
+
+namespace {
+
+std::string move_item(std::size_t k) { return "moves[" + std::to_string(k) + "]"; }
+
+bool same_arm_but_payload(const ArmParams& a, const ArmParams& b) {
+  // Every field but mb; NaN (unset) equals NaN here.
+  constexpr double ArmParams::*kFields[] = {&ArmParams::l1, &ArmParams::l2, &ArmParams::lc1,
+                                            &ArmParams::lc2, &ArmParams::m1, &ArmParams::m2,
+                                            &ArmParams::ma, &ArmParams::I1, &ArmParams::I2,
+                                            &ArmParams::g};
+  for (const auto field : kFields)
+    if (!(a.*field == b.*field || (std::isnan(a.*field) && std::isnan(b.*field)))) return false;
+  return true;
+}
+
+bool same_limits(const JointLimits& a, const JointLimits& b) {
+  const auto same_vec = [](const Vec2& u, const Vec2& v) {
+    return ((u.array() == v.array()) || (u.array().isNaN() && v.array().isNaN())).all();
+  };
+  const auto same_opt = [&](const std::optional<Vec2>& u, const std::optional<Vec2>& v) {
+    return u.has_value() == v.has_value() && (!u || same_vec(*u, *v));
+  };
+  const bool position = a.position.has_value() == b.position.has_value() &&
+                        (!a.position || (same_vec((*a.position)[0], (*b.position)[0]) &&
+                                         same_vec((*a.position)[1], (*b.position)[1])));
+  return same_vec(a.velocity, b.velocity) && same_vec(a.acceleration, b.acceleration) &&
+         same_opt(a.torque, b.torque) && same_opt(a.jerk, b.jerk) && position;
+}
+
+// Plans every move on one elbow branch and joins them.
+Result plan_moves(const Program& program, const MethodOptions& options, Elbow elbow) {
+  std::vector<detail::JoinPart> parts;
+  for (std::size_t k = 0; k < program.moves.size(); ++k) {
+    Problem p = program.moves[k].problem;
+    p.elbow = elbow;
+    Result r;
+    try {
+      r = plan(p, options);
+    } catch (const detail::PositionLimitError& e) {
+      throw detail::PositionLimitError(move_item(k) + ": " + e.what());
+    } catch (const InputError& e) {
+      throw InputError(move_item(k) + ": " + e.what());
+    }
+    if (!r.has_motion()) {
+      r.status.message = "move " + std::to_string(k) + ": " + r.status.message;
+      return r;
+    }
+    parts.push_back({std::move(r), program.moves[k].dwell});
+  }
+  Problem whole = program.moves.front().problem;
+  whole.elbow = elbow;
+  whole.geometry.reset();  // each move has its own
+  Result out;
+  detail::join_parts(std::move(parts), std::move(whole), true, out);
+  return out;
+}
+
+}  // namespace
+
+void validate(const Program& program) {
+  if (program.moves.empty()) throw InputError("moves: needs at least one move");
+  const Problem& first = program.moves.front().problem;
+  for (std::size_t k = 0; k < program.moves.size(); ++k) {
+    const Move& m = program.moves[k];
+    const std::string item = move_item(k);
+    if (!std::isfinite(m.dwell) || m.dwell < 0.0)
+      throw InputError(item + ".dwell must be a finite number of seconds >= 0, got " +
+                       num(m.dwell));
+    if (m.problem.knots.empty()) throw InputError(item + ".path has no points");
+    if (!same_arm_but_payload(m.problem.arm, first.arm))
+      throw InputError(item + ": the arm differs from the first move's beyond its payload (mb)");
+    if (m.problem.elbow != first.elbow)
+      throw InputError(item + ": the elbow differs from the first move's");
+    if (!same_limits(m.problem.limits, first.limits))
+      throw InputError(item + ": the limits differ from the first move's");
+    if (k == 0) continue;
+    const Vec2& end = program.moves[k - 1].problem.knots.back();
+    const Vec2& start = m.problem.knots.front();
+    const double gap = (start - end).norm();
+    if (!(gap <= kMoveJoinTolerance))
+      throw InputError(item + ".path starts at (y=" + num(start[0]) + ", z=" + num(start[1]) +
+                       "), " + num(gap) + " m from where " + move_item(k - 1) +
+                       " ends (y=" + num(end[0]) + ", z=" + num(end[1]) +
+                       "): a move starts where the previous one ended (to " +
+                       num(kMoveJoinTolerance) + " m)");
+  }
+}
+
+Result plan(const Program& program, const MethodOptions& options) {
+  validate(program);
+  const Elbow elbow = program.moves.front().problem.elbow;
+  if (elbow != Elbow::automatic) return plan_moves(program, options, elbow);
+  // One branch for the whole cycle: a change of branch between two moves would
+  // make the joint angles jump. Positive unless only negative keeps the limits.
+  try {
+    return plan_moves(program, options, Elbow::positive);
+  } catch (const detail::PositionLimitError& positive) {
+    try {
+      return plan_moves(program, options, Elbow::negative);
+    } catch (const detail::PositionLimitError& negative) {
+      throw InputError(
+          std::string("elbow: auto: neither branch keeps every move within limits.position; "
+                      "positive: ") +
+          positive.what() + "; negative: " + negative.what());
+    }
+  }
+}
+
+}  // namespace twolink
