@@ -206,6 +206,7 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
   add_library(twolink_io STATIC
     io/config.cpp
     io/config_path.cpp
+    io/config_program.cpp
     io/config_ros.cpp
     io/plan_writer.cpp
     io/joint_trajectory.cpp

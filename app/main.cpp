@@ -97,7 +97,8 @@ int run_plan(const PlanCommand& cmd) {
     throw InputError("--plot needs gnuplot, which is not on PATH: install gnuplot-nox");
   // A folder we may not replace is refused before planning.
   if (!cmd.output.empty()) io::check_output_folder(cmd.output, cmd.overwrite);
-  const Result result = plan(config.problem, config.method);
+  const Result result = config.program.moves.empty() ? plan(config.problem, config.method)
+                                                     : plan(config.program, config.method);
   if (result.status.code == StatusCode::infeasible) {
     std::fprintf(stderr, "error: infeasible: %s\n", result.status.message.c_str());
     return kExitInfeasible;

@@ -256,6 +256,17 @@ void detail::apply_override(YAML::Node& root, const std::string& assignment) {
   }
 }
 
+void detail::read_speed_keys(const Reader& r, const YAML::Node& node, Problem& p) {
+  if (const auto cap = node["speed_limit"]) p.speed_limit = r.number(cap, "speed_limit");
+  if (const auto sp = node["speed_profile"]; sp && sp.IsMap()) {
+    p.arc_length_profile = read_arc_length_profile(r, sp);
+    p.profile.reset();
+  } else if (sp && !sp.IsNull()) {
+    p.profile = read_profile(r, sp);
+    p.arc_length_profile.reset();
+  }
+}
+
 Config parse_config(const std::string& text, const std::string& source, const std::string& base_dir,
                     const Overrides& overrides) {
   // A UTF-8 byte order mark before the first key is no part of the YAML.
@@ -289,8 +300,8 @@ Config parse_config(const std::string& text, const std::string& source, const st
   if (!root.IsMap()) r.fail(root, "the configuration", "must be a mapping of keys to values");
   for (const auto& assignment : overrides) apply_override(root, assignment);
   // The task's keys, and every registered method's option keys.
-  std::set<std::string> keys{"method",        "arm",    "elbow",       "path",   "limits",
-                             "speed_profile", "output", "speed_limit", "joints", "ros"};
+  std::set<std::string> keys{"method", "arm",         "elbow",  "path", "limits", "speed_profile",
+                             "output", "speed_limit", "joints", "ros",  "moves"};
   std::string method_names;
   for (const Method& m : registered_methods()) {
     for (const auto& k : method_entry(m).option_keys) keys.insert(k);
@@ -318,16 +329,22 @@ Config parse_config(const std::string& text, const std::string& source, const st
     else
       r.fail(elbow, "elbow", "must be 'positive' or 'negative' (or 'auto'), got '" + e + "'");
   }
-  if (!root["path"]) r.fail(root, "the configuration", "needs the key 'path'");
-  p.knots = read_path(r, root["path"], base_dir);
-  read_path_geometry(r, root["path"], p);
-  if (const auto cap = root["speed_limit"]) p.speed_limit = r.number(cap, "speed_limit");
+  const bool program = static_cast<bool>(root["moves"]);
+  if (program && root["path"])
+    r.fail(root["path"], "path",
+           "and 'moves' exclude each other: give the path of each move under moves");
+  if (!program) {
+    if (!root["path"]) r.fail(root, "the configuration", "needs the key 'path' (or 'moves')");
+    p.knots = read_path(r, root["path"], base_dir);
+    read_path_geometry(r, root["path"], p);
+  }
   if (!root["limits"]) r.fail(root, "the configuration", "needs the key 'limits'");
   p.limits = read_limits(r, root["limits"]);
-  if (const auto sp = root["speed_profile"]; sp && sp.IsMap())
-    p.arc_length_profile = read_arc_length_profile(r, sp);
-  else if (sp && !sp.IsNull())
-    p.profile = read_profile(r, sp);
+  read_speed_keys(r, root, p);
+  if (program) {
+    c.program = read_program(r, root["moves"], base_dir, p);
+    p = c.program.moves.front().problem;
+  }
   if (root["joints"]) read_joints(r, root["joints"], c);
   if (root["ros"]) c.ros = read_ros(r, root["ros"]);
   // Every method's options: a configuration may carry options for any of them.
@@ -339,6 +356,11 @@ Config parse_config(const std::string& text, const std::string& source, const st
     if (out["rate"]) c.output.rate = r.number(out["rate"], "output.rate");
   }
   // Numbers are checked here too, so a bad value is reported before any work.
+  for (const Move& m : c.program.moves) {
+    validate(m.problem);
+    if (m.problem.profile) validate_fit_size(c.method.paper.speed_fit, m.problem.knots.size());
+  }
+  if (program) validate(c.program);
   validate(p);
   for (const Method& m : registered_methods()) method_entry(m).validate_options(c.method);
   if (p.profile) validate_fit_size(c.method.paper.speed_fit, p.knots.size());

@@ -6,6 +6,7 @@
 
 #include <twolink/geometric_path.hpp>
 #include <twolink/path.hpp>
+#include <twolink/program.hpp>
 
 #include <yaml-cpp/yaml.h>
 
@@ -128,5 +129,14 @@ std::vector<Vec2> read_path(const Reader& r, const YAML::Node& node, const std::
 void read_path_geometry(const Reader& r, const YAML::Node& node, Problem& p);
 std::array<Vec2, 2> read_position_limits(const Reader& r, const YAML::Node& node);
 ArcLengthProfile read_arc_length_profile(const Reader& r, const YAML::Node& node);
+
+// `speed_limit` and `speed_profile` of a mapping (the root, or a move) into p,
+// replacing what p had where the mapping sets them (config.cpp).
+void read_speed_keys(const Reader& r, const YAML::Node& node, Problem& p);
+
+// `moves:` (config_program.cpp): each move starts from `top` (arm, elbow, limits,
+// tip-speed keys) and sets its own path and keys.
+Program read_program(const Reader& r, const YAML::Node& node, const std::string& base_dir,
+                     const Problem& top);
 
 }  // namespace twolink::io::detail

@@ -147,7 +147,7 @@ PlanFolder read_plan_folder(const fs::path& dir) {
     throw InputError(fmt::format("'{}': plan.json is of method {}, summary.json of method {}", name,
                                  plan.string("/method"), method_name));
   if (plan.has("/final_label")) p.final_label = plan.string("/final_label");
-  p.trajectory = table(dir, pf::kTrajectory);
+  p.trajectory = table(dir, summary.has("/moves") ? pf::kProgramTrajectory : pf::kTrajectory);
   p.knots = table(dir, pf::kKnots);
   if (lists(files, pf::kInitialTrajectory)) p.initial = table(dir, pf::kInitialTrajectory);
   if (lists(files, pf::kIterations)) p.iterations = table(dir, pf::kIterations);

@@ -66,6 +66,22 @@ void add_ros(json& s, const SelectedPoints& ros, const JointConventions& joints)
               {"joints", list}};
 }
 
+// A program's moves on the timeline (the dwell follows t_end).
+json moves_json(const Result& r) {
+  json list = json::array();
+  for (const MoveRecord& m : r.moves)
+    list.push_back({{"index", m.index},
+                    {"t_start", m.t_start},
+                    {"t_end", m.t_end},
+                    {"dwell", m.dwell},
+                    {"payload", m.arm.mb},
+                    {"duration", m.duration()},
+                    {"binding_limit", m.binding_limit},
+                    {"max_path_deviation",
+                     m.max_path_deviation ? json(*m.max_path_deviation) : json(nullptr)}});
+  return list;
+}
+
 }  // namespace
 
 std::string summary_json(const Result& r, const std::vector<Sample>& samples, double rate,
@@ -112,15 +128,18 @@ std::string summary_json(const Result& r, const MethodReport& report,
   s["final"] = final_;
   s["output"] = {{"rate", rate}, {"samples", samples.size()}};
   add_ros(s, ros ? *ros : select_points(r, {}), joints);
+  if (!r.moves.empty()) s["moves"] = moves_json(r);
   return s.dump(2) + "\n";
 }
 
-std::string trajectory_csv(const std::vector<Sample>& samples) {
-  std::string csv = header_line(pf::kTrajectory);
-  for (const auto& s : samples)
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.t, s.phi[0], s.phi[1],
+std::string trajectory_csv(const std::vector<Sample>& samples, bool program) {
+  std::string csv = header_line(program ? pf::kProgramTrajectory : pf::kTrajectory);
+  for (const auto& s : samples) {
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", s.t, s.phi[0], s.phi[1],
                        s.dphi[0], s.dphi[1], s.ddphi[0], s.ddphi[1], s.dddphi[0], s.dddphi[1],
                        s.tip[0], s.tip[1], s.speed, field(s.profile_speed), s.tau[0], s.tau[1]);
+    csv += program ? fmt::format(",{}\n", s.move) : std::string("\n");
+  }
   return csv;
 }
 
@@ -167,14 +186,15 @@ namespace {
 // of several files by path during a re-plan may get two plans' files. Written as
 // text: a million samples as a JSON tree would take gigabytes.
 std::string whole_plan_json(const std::string& figure_data, const std::string& summary,
-                            const std::vector<Sample>& samples) {
+                            const std::vector<Sample>& samples, bool program) {
   std::string out = figure_data.substr(0, figure_data.rfind('}'));
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
   out += ",\n  \"summary\": ";
   for (std::size_t i = 0; i + 1 < summary.size(); ++i)  // without its final newline
     out += summary[i] == '\n' ? std::string("\n  ") : std::string(1, summary[i]);
   out += ",\n  \"trajectory\": {\n    \"columns\": [";
-  const std::string_view header = pf::kTrajectory.header;
+  const std::string_view header =
+      program ? pf::kProgramTrajectory.header : pf::kTrajectory.header;
   for (std::size_t start = 0; start <= header.size();) {
     const std::size_t comma = std::min(header.find(',', start), header.size());
     out += fmt::format("{}\"{}\"", start == 0 ? "" : ", ", header.substr(start, comma - start));
@@ -183,11 +203,11 @@ std::string whole_plan_json(const std::string& figure_data, const std::string& s
   out += "],\n    \"rows\": [";
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Sample& q = samples[i];
-    out += fmt::format("{}\n      [{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}]",
+    out += fmt::format("{}\n      [{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}{}]",
                        i == 0 ? "" : ",", q.t, q.phi[0], q.phi[1], q.dphi[0], q.dphi[1], q.ddphi[0],
                        q.ddphi[1], q.dddphi[0], q.dddphi[1], q.tip[0], q.tip[1], q.speed,
                        q.profile_speed ? fmt::format("{}", *q.profile_speed) : "null", q.tau[0],
-                       q.tau[1]);
+                       q.tau[1], program ? fmt::format(",{}", q.move) : std::string());
   }
   out += "\n    ]\n  }\n}\n";
   return out;
@@ -211,11 +231,12 @@ WrittenPlan write_plan_files(const std::filesystem::path& dir, const Result& r,
   SelectedPoints points = select_points(r, ros.bound);
   const std::string summary = summary_json(r, report, samples, rate, &points, ros.joints);
   write_text(dir / pf::kSummary.name, summary);
-  write_text(dir / pf::kTrajectory.name, trajectory_csv(samples));
+  write_text(dir / pf::kTrajectory.name, trajectory_csv(samples, !r.moves.empty()));
   write_text(dir / pf::kKnots.name, knots_csv(r));
   for (const auto& table : report.tables) write_text(dir / table.file, table_csv(table));
   write_text(dir / pf::kWaypoints.name, waypoints_csv(to_arm_frame(points.points, ros.joints)));
-  write_text(dir / pf::kPlan.name, whole_plan_json(plan_json(r, report, rate), summary, samples));
+  write_text(dir / pf::kPlan.name,
+             whole_plan_json(plan_json(r, report, rate), summary, samples, !r.moves.empty()));
   write_text(dir / pf::kMarker, std::string("twolink ") + kVersion + "\n");
   return {std::move(points), plan_file_names(report)};
 }

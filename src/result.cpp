@@ -233,6 +233,7 @@ std::vector<Sample> sample(const Result& result, double rate) {
     q.speed = tip_velocity(arm, s.phi, s.dphi).norm();
     if (entry) q.profile_speed = entry->profile_speed(result, t);
     q.tau = inverse_dynamics(result.arm_at(t), s.phi, s.dphi, s.ddphi);
+    q.move = result.move_at(t);
     samples.push_back(q);
   }
   return samples;

@@ -145,6 +145,7 @@ struct Sample {
   double speed;                         // tip speed [m/s]
   std::optional<double> profile_speed;  // [m/s], when the problem has a profile
   Vec2 tau;                             // joint torques [N m]
+  std::size_t move = 0;                 // a program's move at t (Result::move_at); 0 otherwise
 };
 
 /// Sample times: k / rate below duration, then duration itself. rate > 0 [Hz].

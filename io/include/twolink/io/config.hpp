@@ -7,6 +7,7 @@
 
 #include <twolink/options.hpp>
 #include <twolink/problem.hpp>
+#include <twolink/program.hpp>
 
 #include <array>
 #include <string>
@@ -22,6 +23,9 @@ struct Config {
   /// The arm keys default to the paper's arm (paper_arm()); limits and path are
   /// required.
   Problem problem;
+  /// `moves:` instead of `path:`: the work cycle, and `problem` is its first move.
+  /// Empty for a configuration with `path:`.
+  Program program;
   MethodOptions method;
   OutputOptions output;
   /// Joint names of the ROS JointTrajectory output (key `joints: [shoulder, elbow]`,

@@ -20,6 +20,12 @@ inline constexpr File kPlan{"plan.json", ""};
 inline constexpr File kTrajectory{
     "trajectory.csv",
     "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2,dddphi1,dddphi2,y,z,speed,profile_speed,tau1,tau2"};
+// A program's plan (`moves:`) has one more column in trajectory.csv, last: the
+// move's index from 0 (a dwell's rows carry the move they follow).
+inline constexpr std::string_view kMoveColumn = "move";
+inline constexpr File kProgramTrajectory{
+    "trajectory.csv",
+    "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2,dddphi1,dddphi2,y,z,speed,profile_speed,tau1,tau2,move"};
 inline constexpr File kKnots{"knots.csv",
                              "knot,t,y,z,phi1,phi2,dphi1,dphi2,speed,profile_speed,error"};
 // The paper's method only: its stages before the final motion.

@@ -31,8 +31,8 @@ std::string table_csv(const ReportTable& table);
 /// ROS files and the other commands' files aside).
 std::vector<std::string> plan_file_names(const MethodReport& report);
 
-/// trajectory.csv of the samples.
-std::string trajectory_csv(const std::vector<Sample>& samples);
+/// trajectory.csv of the samples; a program's (`moves:`) has the move column.
+std::string trajectory_csv(const std::vector<Sample>& samples, bool program = false);
 
 /// What write_plan_files wrote: the points of waypoints.csv (in the model's
 /// frame) and the names of the plan files.
