@@ -70,11 +70,12 @@ void print_plan_summary(std::FILE* out, const Result& r) {
         jerk[0], jerk[1]);
   task_lines(s, r);
   for (const MoveRecord& m : r.moves)
-    s += fmt::format(
-        "move {}: t {:.4f} to {:.4f} s ({:.4f} s), dwell {:.4f} s, payload {:.3f} kg, binding {}{}\n",
-        m.index, m.t_start, m.t_end, m.duration(), m.dwell, m.arm.mb, m.binding_limit,
-        m.max_path_deviation ? fmt::format(", path deviation {:.3g} m", *m.max_path_deviation)
-                             : std::string());
+    s += fmt::format("move {}: t {:.4f} to {:.4f} s ({:.4f} s), dwell {:.4f} s, payload {:.3f} kg, "
+                     "binding {}{}\n",
+                     m.index, m.t_start, m.t_end, m.duration(), m.dwell, m.arm.mb, m.binding_limit,
+                     m.max_path_deviation
+                         ? fmt::format(", path deviation {:.3g} m", *m.max_path_deviation)
+                         : std::string());
   if (r.checks.all_hold())
     s += "  limits hold\n";
   else

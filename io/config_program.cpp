@@ -51,8 +51,7 @@ Program read_program(const Reader& r, const YAML::Node& node, const std::string&
     Move move;
     move.problem = top;
     move.problem.geometry.reset();
-    const YAML::Node path =
-        move_path(r, m, item, k == 0 ? nullptr : &program.moves.back().problem);
+    const YAML::Node path = move_path(r, m, item, k == 0 ? nullptr : &program.moves.back().problem);
     try {
       move.problem.knots = read_path(r, path, base_dir);
       read_path_geometry(r, path, move.problem);

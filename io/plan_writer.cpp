@@ -193,8 +193,7 @@ std::string whole_plan_json(const std::string& figure_data, const std::string& s
   for (std::size_t i = 0; i + 1 < summary.size(); ++i)  // without its final newline
     out += summary[i] == '\n' ? std::string("\n  ") : std::string(1, summary[i]);
   out += ",\n  \"trajectory\": {\n    \"columns\": [";
-  const std::string_view header =
-      program ? pf::kProgramTrajectory.header : pf::kTrajectory.header;
+  const std::string_view header = program ? pf::kProgramTrajectory.header : pf::kTrajectory.header;
   for (std::size_t start = 0; start <= header.size();) {
     const std::size_t comma = std::min(header.find(',', start), header.size());
     out += fmt::format("{}\"{}\"", start == 0 ? "" : ", ", header.substr(start, comma - start));

@@ -182,3 +182,5 @@ endif()
 
 # Every method against every limit kind, as the method table declares it.
 twolink_add_test(test_limit_matrix)
+twolink_add_test(test_program)
+target_link_libraries(test_program PRIVATE twolink_io nlohmann_json::nlohmann_json)

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 
 namespace twolink::detail {
 
@@ -79,7 +79,8 @@ std::string seconds(double t) {
 
 MethodReport joined_report(const Result& r, const JoinedDetails& d, double rate) {
   std::vector<MethodReport> reports;
-  for (const Result& part : d.parts) reports.push_back(method_entry(part.method).report(part, rate));
+  for (const Result& part : d.parts)
+    reports.push_back(method_entry(part.method).report(part, rate));
   std::vector<const Object*> summaries, finals, figures;
   for (const auto& rep : reports) {
     summaries.push_back(&rep.summary);
@@ -136,7 +137,8 @@ std::string binding_limit(const Result& r) {
   consider(LimitKind::acceleration, c.acceleration_ratio);
   if (c.torque_ratio) consider(LimitKind::torque, *c.torque_ratio);
   if (c.jerk_ratio) consider(LimitKind::jerk, *c.jerk_ratio);
-  if (c.tip_speed_ratio && *c.tip_speed_ratio > top) name = std::string(config_key(LimitKind::speed_limit));
+  if (c.tip_speed_ratio && *c.tip_speed_ratio > top)
+    name = std::string(config_key(LimitKind::speed_limit));
   return name;
 }
 

@@ -18,10 +18,9 @@ std::string move_item(std::size_t k) { return "moves[" + std::to_string(k) + "]"
 
 bool same_arm_but_payload(const ArmParams& a, const ArmParams& b) {
   // Every field but mb; NaN (unset) equals NaN here.
-  constexpr double ArmParams::*kFields[] = {&ArmParams::l1, &ArmParams::l2, &ArmParams::lc1,
-                                            &ArmParams::lc2, &ArmParams::m1, &ArmParams::m2,
-                                            &ArmParams::ma, &ArmParams::I1, &ArmParams::I2,
-                                            &ArmParams::g};
+  constexpr double ArmParams::*kFields[] = {
+      &ArmParams::l1, &ArmParams::l2, &ArmParams::lc1, &ArmParams::lc2, &ArmParams::m1,
+      &ArmParams::m2, &ArmParams::ma, &ArmParams::I1,  &ArmParams::I2,  &ArmParams::g};
   for (const auto field : kFields)
     if (!(a.*field == b.*field || (std::isnan(a.*field) && std::isnan(b.*field)))) return false;
   return true;
@@ -92,11 +91,10 @@ void validate(const Program& program) {
     const Vec2& start = m.problem.knots.front();
     const double gap = (start - end).norm();
     if (!(gap <= kMoveJoinTolerance))
-      throw InputError(item + ".path starts at (y=" + num(start[0]) + ", z=" + num(start[1]) +
-                       "), " + num(gap) + " m from where " + move_item(k - 1) +
-                       " ends (y=" + num(end[0]) + ", z=" + num(end[1]) +
-                       "): a move starts where the previous one ended (to " +
-                       num(kMoveJoinTolerance) + " m)");
+      throw InputError(
+          item + ".path starts at (y=" + num(start[0]) + ", z=" + num(start[1]) + "), " + num(gap) +
+          " m from where " + move_item(k - 1) + " ends (y=" + num(end[0]) + ", z=" + num(end[1]) +
+          "): a move starts where the previous one ended (to " + num(kMoveJoinTolerance) + " m)");
   }
 }
 

@@ -72,8 +72,8 @@ std::vector<Problem> split_at_stop_corners(const Problem& problem) {
       // The whole's knot at the start of the part: the first at or after its start.
       const double eps = kSameArcLength * std::max(1.0, g.length());
       while (first_knot < sigma.size() && sigma[first_knot] < ends[k] - eps) ++first_knot;
-      part.profile = part_profile(problem, sigma, ends[k], ends[k + 1], first_knot,
-                                  part.knots.size(), g);
+      part.profile =
+          part_profile(problem, sigma, ends[k], ends[k + 1], first_knot, part.knots.size(), g);
     }
     parts.push_back(std::move(part));
   }
