@@ -43,15 +43,14 @@ io::Config parse(const std::string& body) {
   return io::parse_config(std::string(kArm) + body, "test.yaml");
 }
 
-const std::string kRectangle =
-    "path:\n"
-    "  start: [0.30, -0.10]\n"
-    "  segments:\n"
-    "    - line: {to: [0.30, 0.10]}\n"
-    "    - line: {to: [0.20, 0.10]}\n"
-    "    - line: {to: [0.20, -0.10]}\n"
-    "    - line: {to: [0.30, -0.10]}\n"
-    "  tolerance: 1.0e-4\n";
+const std::string kRectangle = "path:\n"
+                               "  start: [0.30, -0.10]\n"
+                               "  segments:\n"
+                               "    - line: {to: [0.30, 0.10]}\n"
+                               "    - line: {to: [0.20, 0.10]}\n"
+                               "    - line: {to: [0.20, -0.10]}\n"
+                               "    - line: {to: [0.30, -0.10]}\n"
+                               "  tolerance: 1.0e-4\n";
 
 const std::vector<Vec2> kCorners = {{0.30, 0.10}, {0.20, 0.10}, {0.20, -0.10}};
 
@@ -103,9 +102,9 @@ INSTANTIATE_TEST_SUITE_P(BothMethods, StopCorners, ::testing::Values("optimal", 
 
 TEST(StopCorners, TangentJoinsAreNoCorners) {
   // A line into a tangent arc: one part, the motion as before (no rest inside).
-  io::Config c = parse(
-      "method: optimal\npath:\n  start: [0.45, 0.10]\n  segments:\n"
-      "    - line: {to: [0.45, 0.20]}\n    - arc: {center: [0.35, 0.20], sweep_deg: 90}\n");
+  io::Config c =
+      parse("method: optimal\npath:\n  start: [0.45, 0.10]\n  segments:\n"
+            "    - line: {to: [0.45, 0.20]}\n    - arc: {center: [0.35, 0.20], sweep_deg: 90}\n");
   const Result r = plan(c.problem, c.method);
   ASSERT_TRUE(r.has_motion());
   EXPECT_NE(r.details_as<OptimalDetails>(), nullptr);
@@ -173,8 +172,8 @@ TEST(Program, ThreeMovesWithDwellsPayloadsAndOneContinuousTrajectory) {
     EXPECT_LE((s.tau - tau).norm(), 1e-9) << "t " << s.t;
     ArmParams top = arm;
     top.mb = 0.2;  // the top-level arm.mb
-    payload_effect = std::max(
-        payload_effect, (inverse_dynamics(top, s.phi, s.dphi, s.ddphi) - tau).norm());
+    payload_effect =
+        std::max(payload_effect, (inverse_dynamics(top, s.phi, s.dphi, s.ddphi) - tau).norm());
   }
   EXPECT_GT(payload_effect, 0.1);  // [N m] the payloads change the torques
   // Continuous: no sample jumps farther than the velocity limit allows.
@@ -214,31 +213,40 @@ TEST(Program, WritesTheMoveColumnAndTheMoveRecords) {
   const auto s = nlohmann::json::parse(io::summary_json(r, samples, 100.0));
   EXPECT_NEAR(s["final"]["tf"].get<double>(), r.moves.back().t_end, 1e-12);
   ASSERT_EQ(s["moves"].size(), 3u);
-  const std::vector<std::string> fields = {"index",    "t_start",       "t_end",
-                                           "dwell",    "payload",       "duration",
+  const std::vector<std::string> fields = {"index",         "t_start",           "t_end",
+                                           "dwell",         "payload",           "duration",
                                            "binding_limit", "max_path_deviation"};
   for (std::size_t k = 0; k < 3; ++k) {
     const auto& m = s["moves"][k];
     EXPECT_EQ(m.size(), fields.size());
     for (const auto& f : fields) EXPECT_TRUE(m.contains(f)) << f;
     EXPECT_EQ(m["index"].get<int>(), static_cast<int>(k));
-    EXPECT_NEAR(m["duration"].get<double>(),
-                m["t_end"].get<double>() - m["t_start"].get<double>(), 1e-12);
+    EXPECT_NEAR(m["duration"].get<double>(), m["t_end"].get<double>() - m["t_start"].get<double>(),
+                1e-12);
   }
   EXPECT_EQ(s["moves"][0]["dwell"].get<double>(), 0.15);
   EXPECT_EQ(s["moves"][1]["payload"].get<double>(), 1.2);
 }
 
 TEST(Program, BadProgramsNameTheMove) {
-  EXPECT_THAT(test::input_error_message([&] { (void)parse("moves:\n  - path: {start: [0.30, -0.20], segments: [{line: {to: "
-                           "[0.30, 0.05]}}]}\n  - path: {start: [0.31, 0.05], segments: "
-                           "[{line: {to: [0.30, -0.20]}}]}\n"); }),
+  EXPECT_THAT(test::input_error_message([&] {
+                (void)parse("moves:\n  - path: {start: [0.30, -0.20], segments: [{line: {to: "
+                            "[0.30, 0.05]}}]}\n  - path: {start: [0.31, 0.05], segments: "
+                            "[{line: {to: [0.30, -0.20]}}]}\n");
+              }),
               ::testing::HasSubstr("moves[1].path starts at (y=0.31, z=0.05)"));
-  EXPECT_THAT(test::input_error_message([&] { (void)parse(kRectangle + "moves:\n  - path: {knots: [[0.3, 0.0], [0.2, 0.0]]}\n"); }),
+  EXPECT_THAT(test::input_error_message([&] {
+                (void)parse(kRectangle + "moves:\n  - path: {knots: [[0.3, 0.0], [0.2, 0.0]]}\n");
+              }),
               ::testing::HasSubstr("path and 'moves' exclude each other"));
-  EXPECT_THAT(test::input_error_message([&] { (void)parse("moves:\n  - path: {knots: [[0.3, 0.0], [0.2, 0.0]]}\n    dwell: -1\n"); }),
-              ::testing::HasSubstr("moves[0].dwell must be a finite number of seconds >= 0, got -1"));
-  EXPECT_THAT(test::input_error_message([&] { (void)parse("moves:\n  - path: {knots: [[0.3, 0.0], [0.2, 0.0]]}\n    wait: 1\n"); }),
+  EXPECT_THAT(
+      test::input_error_message([&] {
+        (void)parse("moves:\n  - path: {knots: [[0.3, 0.0], [0.2, 0.0]]}\n    dwell: -1\n");
+      }),
+      ::testing::HasSubstr("moves[0].dwell must be a finite number of seconds >= 0, got -1"));
+  EXPECT_THAT(test::input_error_message([&] {
+                (void)parse("moves:\n  - path: {knots: [[0.3, 0.0], [0.2, 0.0]]}\n    wait: 1\n");
+              }),
               ::testing::HasSubstr("unknown key 'moves[0].wait'"));
   EXPECT_THAT(test::input_error_message([&] { (void)parse("moves: []\n"); }),
               ::testing::HasSubstr("moves must be a non-empty list"));

@@ -231,17 +231,26 @@ TEST(PaperTipSpeedCap, IsTheThirdLinearFactor) {
   EXPECT_NEAR(r.max_tip_speed(), 0.1, 1e-9);
 }
 
-TEST(GeometricPath, CornerTooSharpForTheBudgetIsNamed) {
+// A corner used to be rounded off by the joint splines, and a tolerance of 1e-9 m
+// ran out of knots there. It is a stop now: each side is planned on its own, the
+// tip rests at the corner, and the tight tolerance is met.
+TEST(GeometricPath, CornerIsAStopThatMeetsATightTolerance) {
   Problem p = on(scara(), GeometricPath::from_segments(
                               {0.45, 0.10}, {LineTo{{0.45, 0.40}}, LineTo{{0.15, 0.40}}}));
   EXPECT_EQ(p.geometry->corners().size(), 1u);
   p.tolerance = 1e-9;
   MethodOptions o;
   o.method = Method::optimal;
-  const std::string message = test::input_error_message([&] { plan(p, o); });
-  EXPECT_NE(message.find("path.tolerance 1e-09 m cannot be met"), std::string::npos) << message;
-  EXPECT_NE(message.find("corner at arc length 0.3 m (y=0.45, z=0.4)"), std::string::npos)
-      << message;
+  const Result r = plan(p, o);
+  ASSERT_TRUE(r.has_motion()) << r.status.message;
+  ASSERT_TRUE(r.max_path_deviation);
+  EXPECT_LE(*r.max_path_deviation, 1e-9);
+  const auto corner =
+      std::find_if(r.problem.knots.begin(), r.problem.knots.end(),
+                   [](const Vec2& k) { return (k - Vec2(0.45, 0.40)).norm() < 1e-12; });
+  ASSERT_NE(corner, r.problem.knots.end());
+  const double t = r.knot_times[static_cast<std::size_t>(corner - r.problem.knots.begin())];
+  EXPECT_LE(r.tip_speed(t), 1e-9);
 }
 
 TEST(GeometricPath, DistanceAndPointOfAnEllipticalArc) {
