@@ -41,7 +41,13 @@ PyResult plan_checked(const Problem& problem, const MethodOptions& options) {
 }
 
 PyResult plan_config(const io::Config& c) {
-  PyResult out = plan_checked(c.problem, c.method);
+  PyResult out;
+  if (c.program.moves.empty()) {
+    out = plan_checked(c.problem, c.method);
+  } else {
+    const py::gil_scoped_release release;
+    out.r = plan(c.program, c.method);
+  }
   out.rate = c.output.rate;
   out.joints = c.joints;
   out.ros = c.ros_output();
@@ -76,7 +82,17 @@ std::vector<PyResult> plan_many(const std::vector<io::Config>& configs, std::opt
           const io::Config& c = configs[i];
           options = c.method;
           options.stop_requested = [&stop] { return stop.load(); };
-          planner.plan(c.problem, options, results[i].r);
+          if (c.program.moves.empty()) {
+            planner.plan(c.problem, options, results[i].r);
+          } else {
+            // A program's invalid input is its result's status, as a problem's is.
+            try {
+              results[i].r = plan(c.program, options);
+            } catch (const InputError& e) {
+              results[i].r = Result{};
+              results[i].r.status = {StatusCode::invalid_input, e.what()};
+            }
+          }
           results[i].rate = c.output.rate;
           results[i].joints = c.joints;
           results[i].ros = c.ros_output();

@@ -109,5 +109,7 @@ void bind_result_pieces(py::module_& m);  // called by bind_result
 void bind_arm(py::module_& m);
 // plan, plan_many and the JointTrajectory check (bind_io.cpp).
 void bind_planning(py::module_& m);
+// Move, Program, Result.moves, Config.program and plan(program) (bind_program.cpp), last.
+void bind_program(py::module_& m);
 
 }  // namespace twolink::python

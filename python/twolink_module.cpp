@@ -21,4 +21,5 @@ PYBIND11_MODULE(_twolink, m) {
   twolink::python::bind_result(m);
   twolink::python::bind_arm(m);
   twolink::python::bind_planning(m);
+  twolink::python::bind_program(m);
 }

@@ -148,8 +148,31 @@ class PointBound:
     rate: Optional[float]
     def __init__(self) -> None: ...
 
+class Move:
+    problem: Problem   # problem.arm.mb is the move's payload [kg]
+    dwell: float       # [s] at rest after the move
+    def __init__(self, problem: Problem = ..., dwell: float = 0.0) -> None: ...
+    def copy(self) -> Move: ...
+
+class Program:
+    moves: List[Move]
+    def __init__(self, moves: Sequence[Move] = ...) -> None: ...
+    def validate(self) -> None: ...
+    def copy(self) -> Program: ...
+
+class MoveRecord:
+    index: int
+    t_start: float     # [s]
+    t_end: float       # [s]
+    dwell: float       # [s]
+    payload: float     # [kg]
+    duration: float    # [s]
+    binding_limit: str
+    max_path_deviation: Optional[float]  # [m]
+
 class Config:
     problem: Problem
+    program: Program   # `moves:`; no moves for a configuration with `path:`
     method: MethodOptions
     output: OutputOptions
     joints: List[str]
@@ -242,6 +265,7 @@ class Result:
     method: Method
     status: Status
     problem: Problem
+    moves: List[MoveRecord]  # a program's moves; empty for a single move
     def simulate(self, *, arm: Union[Dict[str, float], ArmParams, None] = ..., rate: float = ...,
                  bandwidth: float = ..., kp: Sequence[float] = ..., kd: Sequence[float] = ...,
                  feedforward: bool = ..., encoder_resolution: float = ...) -> Dict[str, Any]: ...
@@ -287,6 +311,8 @@ class Result:
 def plan(config: Config) -> Result: ...
 @overload
 def plan(problem: Problem, options: Union[MethodOptions, Method] = ...) -> Result: ...
+@overload
+def plan(program: Program, options: MethodOptions = ...) -> Result: ...
 def plan_many(configs: Sequence[Config], threads: Optional[int] = None,
               errors: Literal["raise", "status"] = "raise") -> List[Result]: ...
 def joint_trajectory_points_check(result: Result, samples: int = 64) -> Dict[str, Any]: ...
