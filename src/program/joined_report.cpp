@@ -42,16 +42,19 @@ bool same(const ReportValue& a, const ReportValue& b) {
       a.value);
 }
 
-// Each key of the first part's mapping, its value the list of every part's.
+// Each key of the first part's mapping, its value the list of every part's
+// (null where no part has one: a stage the method does not have).
 Object per_part(const std::vector<const Object*>& parts) {
   Object out;
   for (const auto& [key, unused] : *parts.front()) {
     ReportValue::Array values;
+    bool any = false;
     for (const Object* p : parts) {
       const ReportValue* v = find(*p, key);
       values.push_back(v ? *v : ReportValue{});
+      any = any || !std::holds_alternative<std::monostate>(values.back().value);
     }
-    out.emplace_back(key, std::move(values));
+    out.emplace_back(key, any ? ReportValue(std::move(values)) : ReportValue{});
   }
   return out;
 }
