@@ -54,10 +54,11 @@ TEST(Budget, ToleranceFarBelowRoundOffIsRefusedStatingTheFloor) {
               "path.tolerance 1e-20 m is below 3.2e-09 m, 1e-09 of the arm's reach l1 + l2 = 3.2 "
               "m: deviations that small are round-off; raise path.tolerance");
   }
-  // At the floor the knot budget ends the run with its own message.
+  // At the floor the knot budget ends the run with its own message, naming the
+  // interval (the corner itself is a stop: each side is planned on its own).
   const std::string at_floor = plan_error(kCorner + "  tolerance: 3.3e-9\n" + kLimits);
   EXPECT_THAT(at_floor, HasSubstr("path.tolerance 3.3e-09 m cannot be met"));
-  EXPECT_THAT(at_floor, HasSubstr("at the corner at arc length 0.6 m"));
+  EXPECT_THAT(at_floor, HasSubstr("from the path between knots"));
 }
 
 // A jerk-limited task on a geometric path solved the jerk-limited NLP in every
@@ -65,7 +66,10 @@ TEST(Budget, ToleranceFarBelowRoundOffIsRefusedStatingTheFloor) {
 // does not depend on the time law, so the rounds plan jerk-free and the jerk-limited
 // solve runs once: the same knots, refinements and deviation as without jerk limits.
 TEST(Budget, JerkLimitedGeometricPlanRefinesWithTheJerkFreeLaw) {
-  io::Config c = parse("method: optimal\n" + kCorner + "  tolerance: 1.0e-3\n" + kLimits);
+  // A half circle: no corner (a corner splits the path into parts of its own).
+  const std::string arc = "path:\n  start: [1.0, 1.0]\n  segments:\n"
+                          "    - arc: {center: [1.3, 1.0], sweep_deg: -180}\n";
+  io::Config c = parse("method: optimal\n" + arc + "  tolerance: 1.0e-3\n" + kLimits);
   const Result free = plan(c.problem, c.method);
   c.problem.limits.jerk = Vec2(2.0, 4.0);
   const Result jerk = plan(c.problem, c.method);
@@ -165,9 +169,23 @@ TEST(Values, PathDeviationBoundsADenseSamplingWithoutRefinement) {
       const Result r = plan(c.problem, c.method);
       ASSERT_EQ(r.path_refinements, 0);
       ASSERT_TRUE(r.max_path_deviation);
+      // The tip is measured against the stretch between two stop corners it is on.
+      const GeometricPath& g = *c.problem.geometry;
+      std::vector<double> corner_times;
+      for (double corner : g.corners())
+        for (std::size_t k = 0; k < r.problem.knots.size(); ++k)
+          if ((r.problem.knots[k] - g.point(corner)).norm() < 1e-12)
+            corner_times.push_back(r.knot_times[k]);
+      ASSERT_EQ(corner_times.size(), g.corners().size());
+      std::vector<double> ends{0.0};
+      for (double corner : g.corners()) ends.push_back(corner);
+      ends.push_back(g.length());
       double dense = 0.0;
-      for (double t : test::evenly_spaced_times(r.duration, 200000))
-        dense = std::max(dense, c.problem.geometry->distance(r.tip(t)));
+      for (double t : test::evenly_spaced_times(r.duration, 200000)) {
+        const auto stretch = static_cast<std::size_t>(
+            std::lower_bound(corner_times.begin(), corner_times.end(), t) - corner_times.begin());
+        dense = std::max(dense, g.between(ends[stretch], ends[stretch + 1]).distance(r.tip(t)));
+      }
       EXPECT_GE(*r.max_path_deviation, dense);
       EXPECT_LE(*r.max_path_deviation, dense * (1.0 + 1e-5));
     }
