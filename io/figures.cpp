@@ -27,6 +27,31 @@ void circle(Data& d, std::string_view name, std::string_view columns, double rad
   }
 }
 
+// A program's moves on a time axis: a dashed line where each move starts, its
+// number at the top, and each dwell shaded (tags from kMoveTag, so that a panel
+// setting them again replaces them).
+constexpr int kMoveTag = 100;
+std::string move_marks(const PlanFolder& p) {
+  std::string b;
+  for (std::size_t k = 0; k < p.moves.size(); ++k) {
+    const auto& m = p.moves[k];
+    const auto tag = kMoveTag + static_cast<int>(k);
+    if (k > 0)
+      b += fmt::format(
+          "set arrow {} from {}, graph 0 to {}, graph 1 nohead dashtype 2 lc rgb \"#808080\"\n",
+          tag, num(m.t_start), num(m.t_start));
+    b += fmt::format("set label {} \"move {}\" at {}, graph 0.96 left offset 0.4, 0 "
+                     "textcolor rgb \"#606060\"\n",
+                     tag, k, num(m.t_start));
+    if (m.dwell > 0.0)
+      b += fmt::format(
+          "set object {} rect from {}, graph 0 to {}, graph 1 behind fillcolor rgb \"#e4e4e4\" "
+          "fillstyle solid noborder\n",
+          tag, num(m.t_end), num(m.t_end + m.dwell));
+  }
+  return b;
+}
+
 }  // namespace
 
 // ---- Fig. 2: the y-z plane ------------------------------------------------
@@ -111,6 +136,7 @@ Figure angles_figure(const PlanFolder& p) {
   series(f.data, "final", p.trajectory, {"t", "phi1", "phi2"});
   std::string b = title("Joint angles", p.initial ? "Fig. 3" : "", p);
   b += time_axis(time_span(p));
+  b += move_marks(p);
   b += "set ylabel \"joint angle [rad]\"\nset key at screen key_x, graph 1 left top\n";
   b += "plot ";
   if (p.initial)
@@ -171,6 +197,7 @@ Figure two_joint_figure(const PlanFolder& p, const std::string& name, const std:
     top = top > 0.0 ? 1.12 * top : 1.0;
     b += fmt::format("set yrange [{}:{}]\n", num(-top), num(top));
     b += time_axis(t_end);
+    b += move_marks(p);
     if (j == 0) b += "unset xlabel\n";
     b += "set ylabel " + q(fmt::format("{} {} [{}]", joint[j], spec.quantity[j], spec.unit)) + "\n";
     b += fmt::format("plot '{}.dat' ", name);
@@ -260,6 +287,7 @@ Figure tip_speed_figure(const PlanFolder& p) {
   if (p.has_profile) profile_blocks(f.data, p, top, time_span(p));
   std::string b = title("Tip speed", p.initial ? "Fig. 6" : "", p);
   b += time_axis(time_span(p));
+  b += move_marks(p);
   b += fmt::format("set yrange [0:{}]\n", num(top > 0.0 ? 1.15 * top : 1.0));
   b += "set ylabel \"tip speed |v_b| [m/s]\"\nset key at screen key_x, graph 1 left top\n";
   b += "plot ";

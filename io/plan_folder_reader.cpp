@@ -148,6 +148,15 @@ PlanFolder read_plan_folder(const fs::path& dir) {
                                  plan.string("/method"), method_name));
   if (plan.has("/final_label")) p.final_label = plan.string("/final_label");
   p.trajectory = table(dir, summary.has("/moves") ? pf::kProgramTrajectory : pf::kTrajectory);
+  if (summary.has("/moves")) {
+    const json& moves = summary.at("/moves");
+    if (!moves.is_array()) throw InputError(summary.file + ": /moves is not a list");
+    for (std::size_t k = 0; k < moves.size(); ++k) {
+      const std::string at = "/moves/" + std::to_string(k);
+      p.moves.push_back({summary.number(at + "/t_start"), summary.number(at + "/t_end"),
+                         summary.number(at + "/dwell")});
+    }
+  }
   p.knots = table(dir, pf::kKnots);
   if (lists(files, pf::kInitialTrajectory)) p.initial = table(dir, pf::kInitialTrajectory);
   if (lists(files, pf::kIterations)) p.iterations = table(dir, pf::kIterations);

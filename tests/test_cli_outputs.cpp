@@ -213,3 +213,35 @@ TEST_F(Cli, OptimalPlanFolderCanBePlotted) {
 }
 
 }  // namespace
+
+// ---- work cycles ---------------------------------------------------------------
+
+namespace {
+
+// The pick-and-place example: one plan folder for the cycle, a report line per
+// move, the move column, the move records, one ROS file, and figures that mark
+// the moves.
+TEST_F(Cli, WorkCycleWritesOnePlanWithItsMoves) {
+  const fs::path example =
+      fs::path(TWOLINK_SOURCE_DIR) / "examples" / "work-cycle" / "pick-place.yaml";
+  const Result r = plan(example, {"--ros", "--plot"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* line : {"\nmove 0: t 0.0000 to ", "\nmove 1: ", "\nmove 2: "})
+    EXPECT_TRUE(contains(r.out, line)) << line << "\n" << r.out;
+  const json s = read_json(out() / "summary.json");
+  ASSERT_EQ(s["moves"].size(), 3u);
+  EXPECT_EQ(s["moves"][0]["dwell"].get<double>(), 0.15);
+  EXPECT_EQ(s["moves"][1]["payload"].get<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(s["final"]["tf"].get<double>(), s["moves"][2]["t_end"].get<double>());
+  const Csv trajectory = read_csv(out() / "trajectory.csv");
+  EXPECT_EQ(trajectory.header, kTrajectoryHeader + ",move");
+  EXPECT_EQ(trajectory.text(0, "move"), "0");
+  EXPECT_EQ(trajectory.text(trajectory.rows.size() - 1, "move"), "2");
+  EXPECT_TRUE(fs::exists(out() / "joint_trajectory.yaml"));
+  // The figures mark the moves: a label per move, a shaded rest per dwell.
+  const std::string speed = read_text(out() / "figures" / "tip_speed.gp");
+  EXPECT_TRUE(contains(speed, "\"move 2\"")) << speed;
+  EXPECT_TRUE(contains(speed, "set object 101 rect")) << speed;
+}
+
+}  // namespace

@@ -50,6 +50,12 @@ struct PlanFolder {
 
   bool has_speed_fit() const { return best_iteration >= 0; }
   std::string final_label = "final";  // plan.json final_label: the name of the plan's curve
+  /// A program's moves (summary.json `moves`): motion from t_start to t_end [s],
+  /// then the dwell [s]; empty for a single move.
+  struct MoveSpan {
+    double t_start = 0.0, t_end = 0.0, dwell = 0.0;
+  };
+  std::vector<MoveSpan> moves;
   /// The key of the plan's own curve: "final" (paper) or "time-optimal".
   std::string final_name() const;
 };
