@@ -13,6 +13,8 @@
 #include <twolink/optimal.hpp>
 
 #include <fmt/format.h>
+
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace twolink::io {
@@ -89,6 +91,16 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
   if (c.speed_limit && !(*c.speed_limit > 0.0))
     throw InputError(fmt::format("speed_limit must be positive, got {}", *c.speed_limit));
 
+  // A program's moves each have their own payload: one arm cannot re-play them.
+  if (std::ifstream in(m.dir / pf::kTrajectory.name); in) {
+    std::string header;
+    std::getline(in, header);
+    if (header == pf::kProgramTrajectory.header)
+      throw InputError(fmt::format(
+          "'{}' is the plan of a program (moves:, a payload per move): twolink check re-plays "
+          "one arm and does not check programs",
+          m.dir.string()));
+  }
   const CsvColumns t = read_csv_columns(m.dir / pf::kTrajectory.name, pf::kTrajectory.header);
   c.samples = t.rows();
   std::array<Vec2, 2> range{Vec2::Constant(1e300), Vec2::Constant(-1e300)};

@@ -242,6 +242,10 @@ TEST_F(Cli, WorkCycleWritesOnePlanWithItsMoves) {
   const std::string speed = read_text(out() / "figures" / "tip_speed.gp");
   EXPECT_TRUE(contains(speed, "\"move 2\"")) << speed;
   EXPECT_TRUE(contains(speed, "set object 101 rect")) << speed;
+  // `twolink check` re-plays one arm: a program (a payload per move) is refused.
+  const Result check = run({"check", out().string()});
+  EXPECT_EQ(check.code, 2);
+  EXPECT_TRUE(contains(check.err, "is the plan of a program")) << check.err;
 }
 
 }  // namespace
