@@ -116,6 +116,10 @@ add_library(twolink
   src/result.cpp
   src/planner.cpp
   src/stop.cpp
+  src/program/join.cpp
+  src/program/joined_report.cpp
+  src/program/stop_corners.cpp
+  src/program/plan_program.cpp
   src/simulation/simulate.cpp
   src/jerk/grid.cpp src/jerk/ipm.cpp src/jerk/ipm_step.cpp src/jerk/ipm_blocks.cpp src/jerk/ipm_kkt.cpp src/jerk/check.cpp src/jerk/plan.cpp
   src/jerk/seven_segment.cpp src/jerk/start.cpp src/jerk/plan_jerk.cpp)
@@ -202,6 +206,7 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
   add_library(twolink_io STATIC
     io/config.cpp
     io/config_path.cpp
+    io/config_program.cpp
     io/config_ros.cpp
     io/plan_writer.cpp
     io/joint_trajectory.cpp

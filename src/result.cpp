@@ -127,9 +127,19 @@ JointState Result::state(double t) const {
   return s;
 }
 
+std::size_t Result::move_at(double t) const {
+  std::size_t k = 0;
+  while (k + 1 < moves.size() && t >= moves[k + 1].t_start) ++k;
+  return k;
+}
+
+const ArmParams& Result::arm_at(double t) const {
+  return moves.empty() ? problem.arm : moves[move_at(t)].arm;
+}
+
 Vec2 Result::torque(double t) const {
   const JointState s = state(t);
-  return inverse_dynamics(problem.arm, s.phi, s.dphi, s.ddphi);
+  return inverse_dynamics(arm_at(t), s.phi, s.dphi, s.ddphi);
 }
 
 Vec2 Result::tip(double t) const { return forward_kinematics(problem.arm, state(t).phi); }
@@ -154,14 +164,17 @@ Vec2 Result::max_torque() const {
 
 Vec2 Result::max_torque_at(double payload) const {
   if (!has_motion()) return Vec2::Zero();
-  ArmParams arm = problem.arm;
-  arm.mb = payload;
-  const auto torque = [&arm](const JointState& s, double) {
+  // `payload` wherever the payload is not a move's own (a program's move with a
+  // `payload` keeps it).
+  const auto torque = [this, payload](const JointState& s, double t) {
+    ArmParams arm = arm_at(t);
+    if (moves.empty() || moves[move_at(t)].payload_range) arm.mb = payload;
     return inverse_dynamics(arm, s.phi, s.dphi, s.ddphi);
   };
   // Before the start and after the end the arm holds still: gravity alone.
-  const Vec2 at_rest =
-      torque(state(-1.0), 0.0).cwiseAbs().cwiseMax(torque(state(duration + 1.0), 0.0).cwiseAbs());
+  const Vec2 at_rest = torque(state(-1.0), -1.0)
+                           .cwiseAbs()
+                           .cwiseMax(torque(state(duration + 1.0), duration + 1.0).cwiseAbs());
   // Torque is not polynomial on a piece: a peak narrower than the sampling can
   // rise a little above the refined samples, so its bound is widened more.
   constexpr double kTorqueMargin = 1e-5;  // relative
@@ -232,7 +245,8 @@ std::vector<Sample> sample(const Result& result, double rate) {
     q.tip = forward_kinematics(arm, s.phi);
     q.speed = tip_velocity(arm, s.phi, s.dphi).norm();
     if (entry) q.profile_speed = entry->profile_speed(result, t);
-    q.tau = inverse_dynamics(arm, s.phi, s.dphi, s.ddphi);
+    q.tau = inverse_dynamics(result.arm_at(t), s.phi, s.dphi, s.ddphi);
+    q.move = result.move_at(t);
     samples.push_back(q);
   }
   return samples;

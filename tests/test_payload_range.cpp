@@ -8,6 +8,7 @@
 #include <twolink/io/plan_writer.hpp>
 #include <twolink/optimal.hpp>
 #include <twolink/planner.hpp>
+#include <twolink/program.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -164,6 +165,53 @@ TEST(PayloadRange, JerkLimitedSolveRefusesARangeWithTorqueLimits) {
   EXPECT_NE(r.status.message.find("not kept by the jerk-limited solve"), std::string::npos)
       << r.status.message;
   EXPECT_FALSE(r.has_motion());
+}
+
+// In a program, a move without its own payload takes the arm's range; a move
+// with one keeps it.
+TEST(PayloadRange, AProgramMoveWithoutItsOwnPayloadTakesTheArmsRange) {
+  const std::string yaml =
+      "method: optimal\n"
+      "arm: {l1: 0.325, l2: 0.275, lc1: 0.16, lc2: 0.14, m1: 4.0, m2: 2.5, ma: 1.5,\n"
+      "      mb: [0.0, 3.0], I1: 0.035, I2: 0.016, g: 0.0}\n"
+      "limits: {velocity: [3.0, 5.0], acceleration: [10.0, 20.0], torque: [20.0, 8.0]}\n"
+      "moves:\n"
+      "  - path: {start: [0.30, -0.20], segments: [{line: {to: [0.30, 0.05]}}]}\n"
+      "    dwell: 0.1\n"
+      "  - path: {segments: [{line: {to: [0.30, -0.20]}}]}\n"
+      "    payload: 1.0\n";
+  const io::Config c = io::parse_config(yaml, "program");
+  ASSERT_EQ(c.program.moves.size(), 2U);
+  ASSERT_TRUE(c.program.moves[0].problem.payload_range);
+  EXPECT_FALSE(c.program.moves[1].problem.payload_range);
+  EXPECT_EQ(c.program.moves[1].problem.arm.mb, 1.0);
+  const Result r = plan(c.program, c.method);
+  ASSERT_EQ(r.status.code, StatusCode::ok) << r.status.message;
+  ASSERT_EQ(r.moves.size(), 2U);
+  ASSERT_TRUE(r.moves[0].payload_range);
+  const auto s = nlohmann::json::parse(io::summary_json(r, {}, 100.0));
+  EXPECT_EQ(s["moves"][0]["payload"], nlohmann::json::array({0.0, 3.0}));
+  EXPECT_EQ(s["moves"][1]["payload"].get<double>(), 1.0);
+  // The first move holds its torque limits at every payload of the range (by
+  // inverse dynamics at 10 kHz); the second with its own 1 kg.
+  const Vec2 limit = *c.problem.limits.torque;
+  const double allowed = 1.0 + kOptimalLimitTolerance;
+  JointState state;
+  for (const double t : test::times_at_rate(r.duration, 1e4)) {
+    r.at_time(t, state);
+    const std::size_t k = r.move_at(t);
+    for (const double payload :
+         k == 0 ? std::vector<double>{0.0, 1.3, 3.0} : std::vector<double>{1.0}) {
+      ArmParams arm = r.moves[k].arm;
+      arm.mb = payload;
+      const Vec2 tau = inverse_dynamics(arm, state.phi, state.dphi, state.ddphi).cwiseAbs();
+      for (int j = 0; j < 2; ++j)
+        ASSERT_LE(tau[j], limit[j] * allowed) << "t " << t << ", payload " << payload;
+    }
+  }
+  // max_torque_at changes the payload of the first move only.
+  const Vec2 light = r.max_torque_at(0.0), heavy = r.max_torque_at(3.0);
+  EXPECT_GT(heavy.maxCoeff(), light.maxCoeff());
 }
 
 }  // namespace
