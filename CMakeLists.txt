@@ -102,6 +102,7 @@ add_library(twolink
   src/paper/plan_paper.cpp
   src/paper/entry.cpp
   src/tip_speed.cpp
+  src/corner_blend.cpp
   src/geometric_path.cpp
   src/path_refinement.cpp
   src/position_limits.cpp

@@ -109,6 +109,11 @@ int run_plan(const PlanCommand& cmd) {
   }
   const auto samples = sample(result, config.output.rate);
   const io::RosOutput ros = config.ros_output();
+  // Reading the path's notes go to stderr once a plan is written (never beside an error).
+  const auto warn_path = [&] {
+    for (const auto& w : config.path_notes.warnings)
+      std::fprintf(stderr, "warning: %s\n", w.c_str());
+  };
   if (cmd.json) {  // the summary alone, for sweeps and scripts
     const io::SelectedPoints points = io::select_points(result, ros.bound);
     std::fputs(io::summary_json(result, samples, config.output.rate, &points, ros.joints).c_str(),
@@ -122,6 +127,7 @@ int run_plan(const PlanCommand& cmd) {
             io::keep_figure_style(cmd.output, dir);
           },
           cmd.overwrite);
+    warn_path();
     if (!result.status.ok())
       std::fprintf(stderr, "warning: %s: %s\n", std::string(result.status.name()).c_str(),
                    result.status.message.c_str());
@@ -144,8 +150,12 @@ int run_plan(const PlanCommand& cmd) {
           io::write_viewer(dir, dir / io::plan_folder::kViewer.name, io::viewer_title(cmd.output));
       },
       cmd.overwrite);
+  warn_path();
   if (!cmd.quiet) {
     app::print_plan_summary(stdout, result);
+    if (const auto& notes = config.path_notes; notes.repeated_points_dropped > 0)
+      std::printf("  path: %zu repeated points dropped from %s (each equal to the point before)\n",
+                  notes.repeated_points_dropped, notes.source.c_str());
     std::string files;
     for (const auto& f : written) files += (files.empty() ? "" : ",") + f;
     if (cmd.ros) files += "," + std::string(io::plan_folder::kJointTrajectory.name);

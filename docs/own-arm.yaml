@@ -1,3 +1,4 @@
+method: paper
 arm: {l1: 0.4, l2: 0.3, lc1: 0.2, lc2: 0.15, m1: 5.0, m2: 3.0, ma: 2.0, mb: 1.0,
       I1: 0.0667, I2: 0.0225, g: 0.0}
 elbow: auto                    # the branch that keeps limits.position

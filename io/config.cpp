@@ -299,6 +299,9 @@ Config parse_config(const std::string& text, const std::string& source, const st
   r.only_keys(root, "", keys);
   Config c;
   auto& p = c.problem;
+  // Without `method:` a configuration plans time-optimally: the paper's method is
+  // the choice a file makes by name (the files that reproduce the paper do).
+  c.method.method = Method::optimal;
   if (const auto method = root["method"]) {
     const auto m = r.text(method, "method");
     if (const auto parsed = method_from_string(m))
@@ -319,7 +322,7 @@ Config parse_config(const std::string& text, const std::string& source, const st
       r.fail(elbow, "elbow", "must be 'positive' or 'negative' (or 'auto'), got '" + e + "'");
   }
   if (!root["path"]) r.fail(root, "the configuration", "needs the key 'path'");
-  p.knots = read_path(r, root["path"], base_dir);
+  p.knots = read_path(r, root["path"], base_dir, &c.path_notes);
   read_path_geometry(r, root["path"], p);
   if (const auto cap = root["speed_limit"]) p.speed_limit = r.number(cap, "speed_limit");
   if (!root["limits"]) r.fail(root, "the configuration", "needs the key 'limits'");

@@ -124,7 +124,10 @@ void read_joints(const Reader& r, const YAML::Node& node, Config& c);
 PointBound read_ros(const Reader& r, const YAML::Node& node);
 
 // The path readers (config_path.cpp).
-std::vector<Vec2> read_path(const Reader& r, const YAML::Node& node, const std::string& base_dir);
+// The path's points; `notes` (if given) collects the repeated points a file
+// dropped and the warnings on knots that turn sharply.
+std::vector<Vec2> read_path(const Reader& r, const YAML::Node& node, const std::string& base_dir,
+                            PathNotes* notes = nullptr);
 void read_path_geometry(const Reader& r, const YAML::Node& node, Problem& p);
 std::array<Vec2, 2> read_position_limits(const Reader& r, const YAML::Node& node);
 ArcLengthProfile read_arc_length_profile(const Reader& r, const YAML::Node& node);

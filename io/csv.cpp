@@ -3,6 +3,8 @@
 #include <twolink/io/atomic_dir.hpp>
 #include <twolink/io/limits.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -70,6 +72,11 @@ CsvTable read_csv(std::string_view text, const std::string& source, const CsvRul
     if (line.empty()) continue;
     const std::string where = source + ":" + std::to_string(line_number);
     const auto fields = split(line);
+    if (!header_seen && rules.no_header) {
+      for (std::size_t c = 0; c < fields.size(); ++c)
+        table.header.push_back("column " + std::to_string(c + 1));
+      header_seen = true;
+    }
     if (!header_seen) {
       for (const auto field : fields) table.header.emplace_back(field);
       if (!rules.header.empty() && table.header != rules.header) {
@@ -136,17 +143,76 @@ CsvColumns read_csv_columns(const std::filesystem::path& file, std::string_view 
   return parse_csv_columns(read_text(file), file.string(), header);
 }
 
-std::vector<Vec2> read_knots_csv(const std::string& file) {
-  const std::string text = read_text(file, kMaxKnotsFileBytes, "knots file");
+namespace {
+
+// Whether the first non-blank line of `text` is all numbers: a file without a header.
+bool starts_with_numbers(std::string_view text) {
+  for (std::size_t start = 0; start < text.size();) {
+    const auto newline = text.find('\n', start);
+    const std::string_view line = trim(text.substr(
+        start, newline == std::string_view::npos ? text.size() - start : newline - start));
+    start = newline == std::string_view::npos ? text.size() : newline + 1;
+    if (line.empty()) continue;
+    for (const auto field : split(line)) {
+      const std::string f(field);
+      char* end = nullptr;
+      std::strtod(f.c_str(), &end);
+      if (f.empty() || end != f.c_str() + f.size()) return false;
+    }
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+PointsCsv read_points_csv(const std::string& file, const PointColumns& columns,
+                          const std::string& what) {
+  const std::string text = read_text(file, kMaxKnotsFileBytes, what);
   const std::string_view body =
       std::string_view(text).substr(text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0);
+  const std::string wanted = columns.names[0] + "," + columns.names[1];
   if (body.find_first_not_of(" \t\r\n") == std::string_view::npos)
-    throw InputError("knots file '" + file + "' is empty (expected header 'y,z')");
-  const CsvTable table = read_csv(text, file, {{"y", "z"}, kMaxKnots, "knots"});
-  std::vector<Vec2> knots;
-  knots.reserve(table.rows());
-  for (std::size_t r = 0; r < table.rows(); ++r) knots.emplace_back(table.at(r, 0), table.at(r, 1));
-  return knots;
+    throw InputError(what + " '" + file + "' is empty (expected rows of " + wanted +
+                     ", with or without the header '" + wanted + "')");
+  const bool headerless = starts_with_numbers(body);
+  if (headerless && columns.named)
+    throw InputError(file + ":1: path.columns names the columns '" + wanted +
+                     "', but the file has no header (its first line is numbers)");
+  CsvRules rules;
+  rules.max_rows = kMaxKnots;
+  rules.rows_are = what.rfind("knots", 0) == 0 ? "knots" : "points";
+  rules.no_header = headerless;
+  const CsvTable table = read_csv(text, file, rules);
+  // Without a header the first two columns are y and z.
+  std::array<std::size_t, 2> index{0, 1};
+  if (headerless && table.header.size() < 2)
+    throw InputError(file + ":1: expected at least 2 values (" + wanted + ") on a line, got " +
+                     std::to_string(table.header.size()));
+  for (std::size_t j = 0; j < 2 && !headerless; ++j) {
+    const auto it = std::find(table.header.begin(), table.header.end(), columns.names[j]);
+    if (it == table.header.end())
+      throw InputError(file + ":1: expected the columns '" + wanted + "' in the header, got '" +
+                       joined(table.header) + "' (no column '" + columns.names[j] +
+                       "'; path.columns: [Y, Z] names the columns to read)");
+    index[j] = static_cast<std::size_t>(it - table.header.begin());
+  }
+  PointsCsv out;
+  out.points.reserve(table.rows());
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const Vec2 p(table.at(r, index[0]) * columns.scale, table.at(r, index[1]) * columns.scale);
+    // CAD/CAM exports repeat every segment's end as the next one's start.
+    if (!out.points.empty() && out.points.back() == p) {
+      ++out.repeated_dropped;
+      continue;
+    }
+    out.points.push_back(p);
+  }
+  return out;
+}
+
+std::vector<Vec2> read_knots_csv(const std::string& file) {
+  return read_points_csv(file, {}, "knots file").points;
 }
 
 }  // namespace twolink::io

@@ -1,6 +1,8 @@
 #include <twolink/geometric_path.hpp>
 
 #include "check.hpp"
+#include "corner_blend.hpp"
+#include "path_refinement.hpp"
 
 #include <algorithm>
 #include <array>
@@ -177,59 +179,74 @@ void require_resolvable(const std::string& item, const Segment& s) {
 
 }  // namespace
 
-GeometricPath GeometricPath::from_segments(const Vec2& start,
-                                           const std::vector<SegmentSpec>& specs) {
+namespace {
+
+// Segment i of `path.segments`, from `current`, checked.
+Segment segment_from_spec(const std::string& item, const Vec2& current, const SegmentSpec& spec) {
+  Segment s;
+  s.from = current;
+  if (const auto* line = std::get_if<LineTo>(&spec)) {
+    detail::require_finite(item + ".line.to[0]", line->to[0]);
+    detail::require_finite(item + ".line.to[1]", line->to[1]);
+    s.to = line->to;
+    s.length = (s.to - s.from).norm();
+    if (!(s.length > 0.0))
+      throw InputError(item + ".line.to (y=" + num(s.to[0]) + ", z=" + num(s.to[1]) +
+                       ") is the current point: the line has zero length");
+  } else {
+    const auto& arc = std::get<ArcAround>(spec);
+    detail::require_finite(item + ".arc.center[0]", arc.center[0]);
+    detail::require_finite(item + ".arc.center[1]", arc.center[1]);
+    detail::require_finite(item + ".arc.sweep_deg", arc.sweep_deg);
+    const double radius = (current - arc.center).norm();
+    if (!(radius > 0.0))
+      throw InputError(item + ".arc.center (y=" + num(arc.center[0]) + ", z=" + num(arc.center[1]) +
+                       ") is the current point: the radius is 0");
+    if (arc.sweep_deg == 0.0 || std::abs(arc.sweep_deg) > 360.0)
+      throw InputError(item + ".arc.sweep_deg must be non-zero and at most 360 in magnitude, got " +
+                       num(arc.sweep_deg));
+    s.kind = Segment::Kind::ellipse;
+    s.center = arc.center;
+    s.axes = {radius, radius};
+    s.theta0 = std::atan2(current[1] - arc.center[1], current[0] - arc.center[0]);
+    s.theta1 = s.theta0 + arc.sweep_deg * kPi / 180.0;
+    s.to = ellipse_at(s, s.theta1);
+    s.length = radius * std::abs(s.theta1 - s.theta0);
+  }
+  require_resolvable(item, s);
+  return s;
+}
+
+}  // namespace
+
+GeometricPath GeometricPath::from_segments(const Vec2& start, const std::vector<SegmentSpec>& specs,
+                                           const std::vector<CornerRule>& corners) {
   detail::require_finite("path.start[0]", start[0]);
   detail::require_finite("path.start[1]", start[1]);
   if (specs.empty()) throw InputError("path.segments: needs at least one segment");
+  std::vector<Segment> sides;
+  Vec2 current = start;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    sides.push_back(
+        segment_from_spec("path.segments[" + std::to_string(i) + "]", current, specs[i]));
+    current = sides.back().to;
+  }
   GeometricPath path;
   path.knots_.push_back(start);
   path.knot_sigma_.push_back(0.0);
-  Vec2 current = start;
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    const std::string item = "path.segments[" + std::to_string(i) + "]";
-    Segment s;
-    s.from = current;
-    int pieces = 1;
-    if (const auto* line = std::get_if<LineTo>(&specs[i])) {
-      detail::require_finite(item + ".line.to[0]", line->to[0]);
-      detail::require_finite(item + ".line.to[1]", line->to[1]);
-      s.to = line->to;
-      s.length = (s.to - s.from).norm();
-      if (!(s.length > 0.0))
-        throw InputError(item + ".line.to (y=" + num(s.to[0]) + ", z=" + num(s.to[1]) +
-                         ") is the current point: the line has zero length");
-    } else {
-      const auto& arc = std::get<ArcAround>(specs[i]);
-      detail::require_finite(item + ".arc.center[0]", arc.center[0]);
-      detail::require_finite(item + ".arc.center[1]", arc.center[1]);
-      detail::require_finite(item + ".arc.sweep_deg", arc.sweep_deg);
-      const double radius = (current - arc.center).norm();
-      if (!(radius > 0.0))
-        throw InputError(item + ".arc.center (y=" + num(arc.center[0]) +
-                         ", z=" + num(arc.center[1]) + ") is the current point: the radius is 0");
-      if (arc.sweep_deg == 0.0 || std::abs(arc.sweep_deg) > 360.0)
-        throw InputError(item +
-                         ".arc.sweep_deg must be non-zero and at most 360 in magnitude, got " +
-                         num(arc.sweep_deg));
-      s.kind = Segment::Kind::ellipse;
-      s.center = arc.center;
-      s.axes = {radius, radius};
-      s.theta0 = std::atan2(current[1] - arc.center[1], current[0] - arc.center[0]);
-      s.theta1 = s.theta0 + arc.sweep_deg * kPi / 180.0;
-      s.to = ellipse_at(s, s.theta1);
-      s.length = radius * std::abs(s.theta1 - s.theta0);
-      pieces = static_cast<int>(
-          std::ceil(std::abs(s.theta1 - s.theta0) / kInitialArcPiece - kPieceRounding));
-    }
-    require_resolvable(item, s);
+  for (Segment& s : detail::blend_corners(std::move(sides), corners)) {
+    // Lines have their ends as knots, arcs one more per 90 degrees.
+    const int pieces =
+        s.kind == Segment::Kind::line
+            ? 1
+            : std::max(1, static_cast<int>(std::ceil(
+                              std::abs(s.theta1 - s.theta0) / kInitialArcPiece - kPieceRounding)));
     const double base = path.length();
     for (int q = 1; q <= pieces; ++q) {
       const double u = s.length * q / pieces;
       path.knots_.push_back(q == pieces ? s.to : s.point(u));
       path.knot_sigma_.push_back(base + u);
     }
-    current = s.to;
     path.add(std::move(s));
   }
   return path;
@@ -301,5 +318,25 @@ std::vector<double> GeometricPath::corners() const {
   }
   return out;
 }
+
+namespace detail {
+
+double max_chord_deviation(const Result& result) {
+  const auto& knots = result.problem.knots;
+  double worst = 0.0;
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    // One chord at a time: the distance to the whole polyline would cost O(N) a
+    // sample. A chord too short to resolve (round-off of its knots) is skipped.
+    try {
+      const auto chord = GeometricPath::from_segments(knots[i], {LineTo{knots[i + 1]}});
+      worst = std::max(worst, interval_deviation(result, chord, i));
+    } catch (const InputError&) {
+      continue;
+    }
+  }
+  return worst;
+}
+
+}  // namespace detail
 
 }  // namespace twolink

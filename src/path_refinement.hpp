@@ -32,6 +32,10 @@ Vec2 interval_tip(const Result& result, std::size_t interval, double r);
 double interval_deviation(const Result& result, const GeometricPath& geometry,
                           std::size_t interval);
 
+/// max over every knot interval of the planned tip path's distance from the
+/// chord between its knots [m] (interval_deviation on each chord).
+double max_chord_deviation(const Result& result);
+
 /// Plans `problem` (which has a geometry); with a tolerance, inserts knots
 /// where the planned tip path leaves it and plans again, in bounded rounds.
 /// Sets result.max_path_deviation and path_refinements. Throws InputError when

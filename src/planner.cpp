@@ -46,6 +46,16 @@ void require_supported(const MethodEntry& entry, const Problem& problem) {
       throw InputError("method '" + entry.method.name() + "' cannot honour " +
                        std::string(config_key(kind)) + ": remove " + std::string(config_key(kind)) +
                        " or choose another method");
+  if (problem.moving_ends() && !entry.moving_ends) {
+    const char* key = problem.start_state          ? "start_state"
+                      : problem.start_speed != 0.0 ? "path.start_speed"
+                      : problem.end_speed != 0.0   ? "path.end_speed"
+                      : problem.start_acceleration ? "path.start_acceleration"
+                                                   : "path.end_acceleration";
+    throw InputError("method '" + entry.method.name() +
+                     "' plans from rest to rest and cannot honour " + key + ": remove " + key +
+                     " or choose method: optimal");
+  }
 }
 
 // The profile capped by the tip-speed limit: every breakpoint above it is
@@ -92,7 +102,10 @@ void plan_branch(const Problem& problem, const MethodOptions& options, const Met
     return;
   }
   method(p, result);
-  if (result.has_motion()) detail::check_position_limits(result);
+  if (result.has_motion()) {
+    detail::check_position_limits(result);
+    result.max_chord_deviation = detail::max_chord_deviation(result);
+  }
 }
 
 void plan_elbow(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
@@ -126,6 +139,13 @@ void plan_elbow(const Problem& problem, const MethodOptions& options, detail::Pl
 
 void run(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
          Result& result) {
+  if (problem.start_state) {
+    validate(problem);
+    require_supported(method_entry(options.method), problem);
+    plan_elbow(with_start_state(problem), options, ws, result);
+    result.options = options;
+    return;
+  }
   plan_elbow(problem, options, ws, result);
   result.options = options;
 }

@@ -5,6 +5,7 @@
 #include "path_refinement.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -32,7 +33,70 @@ void require_set(const Problem& problem) {
   }
 }
 
+void validate_ends(const Problem& problem) {
+  detail::require_non_negative("path.start_speed", problem.start_speed);
+  detail::require_non_negative("path.end_speed", problem.end_speed);
+  if (problem.start_acceleration)
+    detail::require_finite("path.start_acceleration", *problem.start_acceleration);
+  if (problem.end_acceleration)
+    detail::require_finite("path.end_acceleration", *problem.end_acceleration);
+  if (problem.start_acceleration && problem.start_speed == 0.0 && !problem.start_state)
+    throw InputError("path.start_acceleration needs path.start_speed > 0 or start_state: a plan "
+                     "from rest starts with zero path acceleration");
+  if (problem.end_acceleration && problem.end_speed == 0.0)
+    throw InputError("path.end_acceleration needs path.end_speed > 0: a plan to rest ends with "
+                     "zero path acceleration");
+  if (problem.start_state) {
+    const auto& st = *problem.start_state;
+    for (int j = 0; j < 2; ++j) {
+      detail::require_finite("start_state.phi[" + std::to_string(j) + "]", st.phi[j]);
+      detail::require_finite("start_state.dphi[" + std::to_string(j) + "]", st.dphi[j]);
+    }
+  }
+}
+
 }  // namespace
+
+Problem with_start_state(const Problem& problem) {
+  if (!problem.start_state) return problem;
+  using detail::num;
+  const StartState& st = *problem.start_state;
+  if (problem.start_speed != 0.0)
+    throw InputError("path.start_speed (" + num(problem.start_speed) +
+                     " m/s) and start_state both set the start speed: give one of them");
+  Problem p = problem;
+  const Vec2 tip = forward_kinematics(p.arm, st.phi);
+  const Vec2& first = p.knots.front();
+  const double gap = (tip - first).norm();
+  if (gap > kStartOnPath)
+    throw InputError("start_state.phi puts the tip at (y=" + num(tip[0]) + ", z=" + num(tip[1]) +
+                     "), " + num(gap) + " m from the path's start (y=" + num(first[0]) +
+                     ", z=" + num(first[1]) + "): start the path there");
+  const Elbow branch = st.phi[1] >= 0.0 ? Elbow::positive : Elbow::negative;
+  if (p.elbow == Elbow::automatic) p.elbow = branch;
+  const Vec2 own = inverse_kinematics(p.arm, first, p.elbow);
+  if ((own - st.phi).norm() > kStartOnPathAngle)
+    throw InputError("start_state.phi (" + num(st.phi[0]) + ", " + num(st.phi[1]) +
+                     " rad) is not the elbow branch's pose at the path's start (" + num(own[0]) +
+                     ", " + num(own[1]) + " rad): set elbow to the state's branch (" +
+                     (branch == Elbow::positive ? "positive" : "negative") + ")");
+  const Vec2 velocity = jacobian(p.arm, st.phi) * st.dphi;  // [m/s] of the tip
+  const double speed = velocity.norm();
+  if (speed > 0.0) {
+    const Vec2 tangent = p.geometry ? p.geometry->segments().front().tangent(0.0)
+                                    : Vec2((p.knots[1] - first).normalized());
+    const double angle = std::atan2(std::abs(tangent[0] * velocity[1] - tangent[1] * velocity[0]),
+                                    tangent.dot(velocity));
+    if (angle > kStartTangentAngle)
+      throw InputError("start_state.dphi moves the tip at " + num(speed) + " m/s in a direction " +
+                       num(angle) + " rad (" + num(angle * 180.0 / std::numbers::pi) +
+                       " deg) from the path's tangent at its start (at most " +
+                       num(kStartTangentAngle) + " rad): the tip must move along the path");
+  }
+  p.start_speed = speed;
+  p.start_state.reset();
+  return p;
+}
 
 void validate(const Problem& problem) {
   require_set(problem);
@@ -45,6 +109,7 @@ void validate(const Problem& problem) {
   if (problem.tolerance) detail::require_positive("path.tolerance", *problem.tolerance);
   detail::validate_tolerance(problem);
   if (problem.speed_limit) detail::require_positive("speed_limit", *problem.speed_limit);
+  validate_ends(problem);
   if (problem.geometry) {
     // The knots must be the geometry's own (the planner refines them together).
     constexpr double kOnGeometry = 1e-9;  // [m]

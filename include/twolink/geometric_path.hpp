@@ -25,6 +25,15 @@ struct ArcAround {
 };
 using SegmentSpec = std::variant<LineTo, ArcAround>;
 
+/// What the path does at one corner (a join where the tangent turns by more than
+/// kCornerAngle): `path.corner: stop` or `{blend: R}`, or a segment's own `corner:`.
+struct CornerRule {
+  /// [m] 0: the corner stays (the tip stops there). R > 0: the corner is replaced by
+  /// the circular fillet tangent to both sides whose tangent points lie at most R
+  /// from the corner point (the fillet stays within R of it too).
+  double blend = 0.0;
+};
+
 /// One piece of a geometric path: a line, or an arc of the ellipse
 /// y = yc + a cos(theta), z = zc + b sin(theta) (a circle when a = b) with theta
 /// running from theta0 to theta1 (either direction).
@@ -58,7 +67,14 @@ class GeometricPath {
   /// ends, and each arc split into pieces of at most 90 degrees. Throws
   /// InputError naming the segment on a zero length, a zero radius or sweep, or
   /// non-finite values.
-  static GeometricPath from_segments(const Vec2& start, const std::vector<SegmentSpec>& specs);
+  ///
+  /// `corners`: empty (every corner stays), or one rule per join, corners[i] for
+  /// the join of segment i and i + 1. A blended corner becomes a circular arc
+  /// segment between the trimmed sides; tangent joins ignore their rule. Throws
+  /// InputError naming the corner and R when a blend is negative or not finite,
+  /// at a corner that turns back on itself, or larger than its segments allow.
+  static GeometricPath from_segments(const Vec2& start, const std::vector<SegmentSpec>& specs,
+                                     const std::vector<CornerRule>& corners = {});
   /// The path of `path.arcs`; its initial knots are exactly knots_from_arcs(arcs).
   static GeometricPath from_arcs(const std::vector<EllipticalArc>& arcs);
 

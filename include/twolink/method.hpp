@@ -101,6 +101,10 @@ struct MethodEntry {
   std::string summary;  // one line: what the method does
   /// How the method treats each kind, indexed by LimitKind.
   std::array<LimitHandling, kLimitKinds.size()> limits{};
+  /// Whether the method plans from and to a moving tip (path.start_speed,
+  /// path.end_speed, their accelerations, start_state); a method that does not
+  /// refuses a problem that sets them, naming the method and the key.
+  bool moving_ends = false;
 
   /// Fills the result (motion, knot times, maxima, details, status) from a
   /// validated problem whose every set kind the method does not refuse. Throws

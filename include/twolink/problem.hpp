@@ -18,6 +18,12 @@ namespace twolink {
 /// Largest tip distance from a geometric path, unless the problem says otherwise.
 inline constexpr double kDefaultPathTolerance = 1e-4;  // [m]
 
+/// A moving arm a plan starts from (`start_state: {phi: [..], dphi: [..]}`).
+struct StartState {
+  Vec2 phi = Vec2::Zero();   // [rad]
+  Vec2 dphi = Vec2::Zero();  // [rad/s]
+};
+
 struct Problem {
   ArmParams arm;                        // every length, mass and g must be set
   Elbow elbow = Elbow::positive;        // automatic: the branch within limits.position
@@ -37,7 +43,43 @@ struct Problem {
   std::optional<double> tolerance = kDefaultPathTolerance;
   /// [m/s] the tip speed never exceeds this.
   std::optional<double> speed_limit;
+
+  /// [m/s] the tip's speed along the path at its first and last knot (0: at rest).
+  /// A method that plans only from rest to rest refuses a moving end.
+  double start_speed = 0.0;
+  double end_speed = 0.0;
+  /// [m/s^2] the tip's acceleration along the path at a moving end; unset: free.
+  std::optional<double> start_acceleration;
+  std::optional<double> end_acceleration;
+  /// The arm's state at the start: the path must start at its tip, its tip
+  /// velocity must point along the path, and start_speed (which must be left at 0)
+  /// follows from it. The planner resolves it (with_start_state).
+  std::optional<StartState> start_state;
+
+  /// Whether the motion starts or ends moving, or a start state is given.
+  bool moving_ends() const {
+    return start_speed != 0.0 || end_speed != 0.0 || start_acceleration || end_acceleration ||
+           start_state;
+  }
 };
+
+/// The problem with start_state turned into start_speed (and the elbow branch of
+/// the state where it was automatic). Throws InputError when the path does not
+/// start at the state's tip (within kStartOnPath), the branch differs, or the tip
+/// velocity leaves the path's tangent by more than kStartTangentAngle (naming the
+/// angle). A problem without start_state is returned as it is.
+Problem with_start_state(const Problem& problem);
+
+/// [m] the largest distance of the path's start from the start state's tip: the
+/// round-off of the forward kinematics, far below any intended gap.
+inline constexpr double kStartOnPath = 1e-9;
+/// [rad] the largest difference of the start state's angles from the pose at the
+/// path's start: the same round-off, through the inverse kinematics.
+inline constexpr double kStartOnPathAngle = 1e-6;
+/// [rad] the largest angle between the start state's tip velocity and the path's
+/// tangent: a plan sampled from a path within path.tolerance (1e-4 m over
+/// centimetres) points along it to a few milliradians.
+inline constexpr double kStartTangentAngle = 0.02;
 
 /// Throws InputError naming the first invalid or missing item.
 void validate(const Problem& problem);

@@ -64,6 +64,10 @@ class Result {
   /// the continuous motion (never below a dense sampling's); nullopt without a
   /// geometry (plain knots: no exact path to measure against).
   std::optional<double> max_path_deviation;
+  /// [m] largest distance of the planned tip path from the straight chords
+  /// between consecutive knots, for a path of plain knots (no geometry): how far
+  /// the splines round the knots' corners off. nullopt with a geometry.
+  std::optional<double> max_chord_deviation;
   /// Rounds of "plan, measure, insert knots" the geometry needed (0: none).
   int path_refinements = 0;
   /// What the method computed beyond the common result (PaperDetails for the

@@ -129,6 +129,7 @@ MethodEntry optimal_method_entry() {
   using L = LimitHandling;
   // velocity, acceleration, jerk, torque, position, speed_limit, speed_profile
   e.limits = {L::imposes, L::imposes, L::imposes, L::imposes, L::imposes, L::imposes, L::imposes};
+  e.moving_ends = true;
   e.plan = [](const Problem& problem, const MethodOptions& options, MethodWorkspace* ws,
               Result& result) {
     plan_optimal(problem, options.optimal, static_cast<OptimalMethodWorkspace&>(*ws), result);

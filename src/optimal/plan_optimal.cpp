@@ -49,6 +49,16 @@ void check_profile_moves(const Problem& input) {
                        "between them"};
 }
 
+// Why no motion starts or ends at a moving end's speed, for the message.
+std::string moving_end_note(const Problem& input, std::size_t stuck, std::size_t stages) {
+  if (stuck == 0 && input.start_speed > 0.0)
+    return ": path.start_speed " + num(input.start_speed) +
+           " m/s is beyond the limits there or too fast to reach the end";
+  if (stuck == stages && input.end_speed > 0.0)
+    return ": path.end_speed " + num(input.end_speed) + " m/s is beyond the limits there";
+  return "";
+}
+
 void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalWorkspace& ws,
                    Result& result, OptimalSolution& plan) {
   const auto& arm = input.arm;
@@ -56,8 +66,8 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
   const std::size_t n_knots = input.knots.size();
   plan.options = options;
   result.knot_angles = inverse_kinematics(arm, input.knots, input.elbow);
-  check_rest(input, result.knot_angles.front(), 0);
-  check_rest(input, result.knot_angles.back(), n_knots - 1);
+  if (input.start_speed == 0.0) check_rest(input, result.knot_angles.front(), 0);
+  if (input.end_speed == 0.0) check_rest(input, result.knot_angles.back(), n_knots - 1);
 
   build_path(input.knots, result.knot_angles, plan.knot_s, plan.path);
   const double max_step = plan.knot_s.back() / options.min_stages;
@@ -70,6 +80,7 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
     if (const auto stuck = solve(*stages, ws))
       throw Infeasible{"the limits admit no motion " +
                        where(arm, plan.knot_s, stages->grid(*stuck)) +
+                       moving_end_note(input, *stuck, stages->stages()) +
                        (input.limits.torque ? ": check limits.torque against gravity there" : "")};
   };
   solve_grid();
@@ -129,6 +140,13 @@ void nothing_planned(const Problem& problem, const OptimalOptions& options, Stat
 void plan_optimal(const Problem& problem, const OptimalOptions& options, OptimalMethodWorkspace& ws,
                   Result& result) {
   validate(options);
+  // Without a jerk limit the path acceleration jumps from stage to stage: an end
+  // acceleration would hold for no time at all.
+  if (!problem.limits.jerk && (problem.start_acceleration || problem.end_acceleration))
+    throw InputError(std::string(problem.start_acceleration ? "path.start_acceleration"
+                                                            : "path.end_acceleration") +
+                     " needs limits.jerk: without a jerk limit the time-optimal acceleration "
+                     "jumps at every stage; remove it or set limits.jerk");
   result = Result{};
   result.method = Method::optimal;
   result.problem = problem;

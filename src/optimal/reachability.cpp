@@ -8,18 +8,29 @@
 
 namespace twolink::detail {
 
+double end_x(const StageConstraints& stages, bool start) {
+  const Problem& p = stages.problem();
+  const double speed = start ? p.start_speed : p.end_speed;  // [m/s] of the tip
+  if (speed == 0.0) return 0.0;
+  const double w = stages.grid(start ? 0 : stages.stages()).w;
+  return (speed / w) * (speed / w);
+}
+
 TWOLINK_HOT_PATH std::optional<std::size_t> controllable_sets(const StageConstraints& stages,
                                                               OptimalWorkspace& ws) {
   const std::size_t n = stages.stages();
   auto& k = ws.k;
-  k[n] = {0.0, 0.0};  // rest at the end
+  const double x_end = end_x(stages, false);
+  if (x_end > stages.cap(n) * (1.0 + kSetSlack)) return n;  // the end speed is beyond a limit
+  k[n] = {x_end, x_end};                                    // the end speed (rest by default)
   Rows rows{};
   for (std::size_t i = n; i-- > 0;) {
     const int count = stages.rows(i, k[i + 1], rows);
     k[i] = project(rows, count, stages.cap(i), stages.step(i));
     if (!(k[i].lo <= k[i].hi) || !std::isfinite(k[i].hi)) return i;
   }
-  if (k[0].lo > kSetSlack) return 0;  // cannot start from rest
+  const double x0 = end_x(stages, true);
+  if (k[0].lo > x0 + kSetSlack || k[0].hi < x0 * (1.0 - kSetSlack)) return 0;  // nor at its speed
   return std::nullopt;
 }
 
@@ -28,7 +39,7 @@ TWOLINK_HOT_PATH void greedy_forward(const StageConstraints& stages, OptimalWork
   const auto& k = ws.k;
   auto& x = ws.x;
   Rows rows{};
-  x[0] = 0.0;
+  x[0] = std::clamp(end_x(stages, true), k[0].lo, k[0].hi);
   for (std::size_t i = 0; i < n; ++i) {
     const int count = stages.rows(i, k[i + 1], rows);
     const double d = stages.step(i);

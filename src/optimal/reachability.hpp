@@ -11,6 +11,10 @@
 
 namespace twolink::detail {
 
+/// x = sdot^2 at the start (start = true) or end of the grid for the problem's
+/// start_speed or end_speed (0: at rest).
+double end_x(const StageConstraints& stages, bool start);
+
 /// The controllable sets into ws.k. Returns the grid index from which no motion
 /// reaches the end at rest, or nullopt.
 std::optional<std::size_t> controllable_sets(const StageConstraints& stages, OptimalWorkspace& ws);

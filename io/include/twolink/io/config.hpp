@@ -18,6 +18,14 @@ struct OutputOptions {
   double rate = 100.0;  // [Hz] sampling rate of trajectory.csv
 };
 
+/// What reading the path noticed, for the report: nothing of it changes the plan.
+struct PathNotes {
+  std::string source;                       // the points file read (empty: none)
+  std::size_t repeated_points_dropped = 0;  // consecutive repeats in that file
+  /// One line each, without the "warning: " prefix (e.g. knots that turn sharply).
+  std::vector<std::string> warnings;
+};
+
 struct Config {
   /// The arm keys default to the paper's arm (paper_arm()); limits and path are
   /// required.
@@ -33,6 +41,8 @@ struct Config {
   Vec2 joint_direction = Vec2::Ones();  // +1 or -1
   /// `ros: {max_points: N}` or `ros: {rate: HZ}`: the points written (at most one).
   PointBound ros;
+  /// Points dropped and warnings from reading `path`.
+  PathNotes path_notes;
 
   /// The ROS output this configuration asks for.
   RosOutput ros_output() const { return {{joints, joint_offset, joint_direction}, ros}; }

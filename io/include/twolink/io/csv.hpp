@@ -3,6 +3,7 @@
 
 #include <twolink/types.hpp>
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <limits>
@@ -30,6 +31,8 @@ struct CsvRules {
   std::size_t max_rows = std::numeric_limits<std::size_t>::max();
   std::string rows_are = "rows";  // what a row is, for the message on too many
   bool empty_is_nan = false;      // an empty field means "no value" (read as NaN)
+  /// The first line is a row too; the columns are named "column 1", "column 2", ...
+  bool no_header = false;
 };
 
 /// Parses `text`: the first non-blank line is the header, every further non-blank
@@ -56,9 +59,29 @@ CsvColumns parse_csv_columns(const std::string& text, const std::string& file,
 /// The same on the file's content (read_text, bounded). Throws InputError.
 CsvColumns read_csv_columns(const std::filesystem::path& file, std::string_view header);
 
-/// Knots from a CSV file with the header `y,z` and one knot per line, at most
-/// kMaxKnots of them in a file of at most kMaxKnotsFileBytes (io/limits.hpp).
-/// Throws InputError naming the file and line on anything malformed or unreadable.
+/// Which columns of a points file hold y and z, and in what unit.
+struct PointColumns {
+  std::array<std::string, 2> names{"y", "z"};  // header names of y and z
+  bool named = false;  // the names were given (`path.columns`): the file needs a header
+  double scale = 1.0;  // [m] per unit of the file: 1e-3 for `path.unit: mm`
+};
+
+/// The points of a CSV file and how many consecutive repeats were dropped.
+struct PointsCsv {
+  std::vector<Vec2> points;  // [m]
+  std::size_t repeated_dropped = 0;
+};
+
+/// Points (y, z) from a CSV file, one per line: with a header, the columns named
+/// by `columns.names` (other columns are ignored); without one (a first line of
+/// numbers), the first two columns. A point equal to the one before is dropped
+/// and counted. At most kMaxKnots rows in a file of at most kMaxKnotsFileBytes
+/// (io/limits.hpp). `what` names the file in messages ("knots file"). Throws
+/// InputError naming the file and line on anything malformed or unreadable.
+PointsCsv read_points_csv(const std::string& file, const PointColumns& columns = {},
+                          const std::string& what = "points file");
+
+/// read_points_csv with the columns y and z in metres: the knots alone.
 std::vector<Vec2> read_knots_csv(const std::string& file);
 
 }  // namespace twolink::io
