@@ -289,8 +289,9 @@ Config parse_config(const std::string& text, const std::string& source, const st
   if (!root.IsMap()) r.fail(root, "the configuration", "must be a mapping of keys to values");
   for (const auto& assignment : overrides) apply_override(root, assignment);
   // The task's keys, and every registered method's option keys.
-  std::set<std::string> keys{"method",        "arm",    "elbow",       "path",   "limits",
-                             "speed_profile", "output", "speed_limit", "joints", "ros"};
+  std::set<std::string> keys{"method", "arm",           "elbow",      "path",
+                             "limits", "speed_profile", "output",     "speed_limit",
+                             "joints", "ros",           "start_state"};
   std::string method_names;
   for (const Method& m : registered_methods()) {
     for (const auto& k : method_entry(m).option_keys) keys.insert(k);
@@ -324,6 +325,7 @@ Config parse_config(const std::string& text, const std::string& source, const st
   if (!root["path"]) r.fail(root, "the configuration", "needs the key 'path'");
   p.knots = read_path(r, root["path"], base_dir, &c.path_notes);
   read_path_geometry(r, root["path"], p);
+  if (const auto state = root["start_state"]) read_start_state(r, state, p);
   if (const auto cap = root["speed_limit"]) p.speed_limit = r.number(cap, "speed_limit");
   if (!root["limits"]) r.fail(root, "the configuration", "needs the key 'limits'");
   p.limits = read_limits(r, root["limits"]);

@@ -305,6 +305,16 @@ void read_path_geometry(const Reader& r, const YAML::Node& node, Problem& p) {
   }
 }
 
+void read_start_state(const Reader& r, const YAML::Node& node, Problem& p) {
+  r.require_map(node, "start_state");
+  r.only_keys(node, "start_state", {"phi", "dphi"});
+  for (const char* key : {"phi", "dphi"})
+    if (!node[key])
+      r.fail(node, "start_state", std::string("needs the key '") + key + "' ([joint 1, joint 2])");
+  p.start_state =
+      StartState{r.vec2(node["phi"], "start_state.phi"), r.vec2(node["dphi"], "start_state.dphi")};
+}
+
 std::array<Vec2, 2> read_position_limits(const Reader& r, const YAML::Node& node) {
   if (!node.IsSequence() || node.size() != 2)
     r.fail(node, "limits.position", "must be [[lower1, upper1], [lower2, upper2]] in rad");

@@ -130,6 +130,8 @@ std::vector<Vec2> read_path(const Reader& r, const YAML::Node& node, const std::
                             PathNotes* notes = nullptr);
 void read_path_geometry(const Reader& r, const YAML::Node& node, Problem& p);
 std::array<Vec2, 2> read_position_limits(const Reader& r, const YAML::Node& node);
+// `start_state: {phi: [p1, p2], dphi: [v1, v2]}` [rad, rad/s].
+void read_start_state(const Reader& r, const YAML::Node& node, Problem& p);
 ArcLengthProfile read_arc_length_profile(const Reader& r, const YAML::Node& node);
 
 }  // namespace twolink::io::detail

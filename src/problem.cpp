@@ -61,9 +61,6 @@ Problem with_start_state(const Problem& problem) {
   if (!problem.start_state) return problem;
   using detail::num;
   const StartState& st = *problem.start_state;
-  if (problem.start_speed != 0.0)
-    throw InputError("path.start_speed (" + num(problem.start_speed) +
-                     " m/s) and start_state both set the start speed: give one of them");
   Problem p = problem;
   const Vec2 tip = forward_kinematics(p.arm, st.phi);
   const Vec2& first = p.knots.front();
@@ -93,8 +90,14 @@ Problem with_start_state(const Problem& problem) {
                        " deg) from the path's tangent at its start (at most " +
                        num(kStartTangentAngle) + " rad): the tip must move along the path");
   }
+  // The state sets the speed; a start_speed beside it must be the same (a
+  // resolved problem planned again).
+  constexpr double kSameSpeed = 1e-12;  // relative: round-off of J dphi
+  if (problem.start_speed != 0.0 && std::abs(problem.start_speed - speed) > kSameSpeed * speed)
+    throw InputError("path.start_speed (" + num(problem.start_speed) + " m/s) and start_state (" +
+                     num(speed) +
+                     " m/s along the path) both set the start speed: give one of them");
   p.start_speed = speed;
-  p.start_state.reset();
   return p;
 }
 

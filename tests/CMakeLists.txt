@@ -61,6 +61,11 @@ if(TWOLINK_BUILD_APP)
   target_compile_definitions(test_cli PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
   add_dependencies(test_cli twolink_cli)
 
+  twolink_add_test(test_work_paths)
+  target_link_libraries(test_work_paths PRIVATE twolink_io nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_work_paths PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
+  add_dependencies(test_work_paths twolink_cli)
+
   twolink_add_test(test_cli_outputs)
   target_link_libraries(test_cli_outputs PRIVATE twolink_io nlohmann_json::nlohmann_json)
   target_compile_definitions(test_cli_outputs PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")

@@ -52,8 +52,8 @@ struct Problem {
   std::optional<double> start_acceleration;
   std::optional<double> end_acceleration;
   /// The arm's state at the start: the path must start at its tip, its tip
-  /// velocity must point along the path, and start_speed (which must be left at 0)
-  /// follows from it. The planner resolves it (with_start_state).
+  /// velocity must point along the path, and start_speed (left at 0, or the same)
+  /// follows from it (with_start_state, which the planner calls).
   std::optional<StartState> start_state;
 
   /// Whether the motion starts or ends moving, or a start state is given.
@@ -63,7 +63,7 @@ struct Problem {
   }
 };
 
-/// The problem with start_state turned into start_speed (and the elbow branch of
+/// The problem with start_speed set from start_state (and the elbow branch of
 /// the state where it was automatic). Throws InputError when the path does not
 /// start at the state's tip (within kStartOnPath), the branch differs, or the tip
 /// velocity leaves the path's tangent by more than kStartTangentAngle (naming the

@@ -43,7 +43,7 @@ PathPoint path_point(const ArmParams& arm, const JointPath& path, std::size_t pi
 }
 
 void build_path(const std::vector<Vec2>& knots, const std::vector<Vec2>& knot_angles,
-                std::vector<double>& knot_s, JointPath& path) {
+                std::vector<double>& knot_s, JointPath& path, const EndSlopes& slopes) {
   const std::size_t n_knots = knots.size();
   knot_s.assign(n_knots, 0.0);
   for (std::size_t k = 1; k < n_knots; ++k)
@@ -52,8 +52,11 @@ void build_path(const std::vector<Vec2>& knots, const std::vector<Vec2>& knot_an
     std::vector<double> angle(n_knots);
     for (std::size_t k = 0; k < n_knots; ++k)
       angle[k] = knot_angles[k][static_cast<Eigen::Index>(j)];
-    path[j] = CubicSpline(knot_s, std::move(angle), BoundaryCondition::not_a_knot(),
-                          BoundaryCondition::not_a_knot());
+    const auto end = [&](const std::optional<Vec2>& slope) {
+      return slope ? BoundaryCondition::clamped((*slope)[static_cast<Eigen::Index>(j)])
+                   : BoundaryCondition::not_a_knot();
+    };
+    path[j] = CubicSpline(knot_s, std::move(angle), end(slopes[0]), end(slopes[1]));
   }
 }
 

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,13 @@ struct PathPoint {
 /// The path point at s, which lies in spline piece `piece`.
 PathPoint path_point(const ArmParams& arm, const JointPath& path, std::size_t piece, double s);
 
-/// s of every knot (cumulative tip chord length) and phi_j(s) through the knot angles.
+/// phi_s at the start and end of the path where it is given (a moving end).
+using EndSlopes = std::array<std::optional<Vec2>, 2>;
+
+/// s of every knot (cumulative tip chord length) and phi_j(s) through the knot
+/// angles: not-a-knot ends, or clamped to `slopes` where given.
 void build_path(const std::vector<Vec2>& knots, const std::vector<Vec2>& knot_angles,
-                std::vector<double>& knot_s, JointPath& path);
+                std::vector<double>& knot_s, JointPath& path, const EndSlopes& slopes = {});
 
 /// The base grid: every knot interval split evenly into stages no longer than max_step.
 void base_grid(const ArmParams& arm, const JointPath& path, const std::vector<double>& knot_s,

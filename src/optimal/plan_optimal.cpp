@@ -19,6 +19,8 @@
 #include "optimal/workspace.hpp"
 #include "stop.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -59,6 +61,34 @@ std::string moving_end_note(const Problem& input, std::size_t stuck, std::size_t
   return "";
 }
 
+// phi_s at a moving end: the joint path leaves (or enters) along the start
+// state's tip velocity or the geometry's tangent at unit tip speed per unit s, so
+// that plans meeting there at one speed meet with one joint velocity.
+EndSlopes end_slopes(const Problem& input, const std::vector<Vec2>& angles) {
+  EndSlopes out;
+  const auto slope = [&](const Vec2& phi, const Vec2& tangent, const char* key) {
+    const Mat2 jac = jacobian(input.arm, phi);
+    // Below this |det J| / (l1 l2) the tip cannot move along every direction.
+    constexpr double kSingular = 1e-9;
+    if (std::abs(jac.determinant()) < kSingular * input.arm.l1 * input.arm.l2)
+      throw InputError(std::string(key) + ": the arm is stretched out or folded at that end " +
+                       tip_at(input.arm, phi) +
+                       ": a moving end needs a pose that can move the tip");
+    return Vec2(jac.inverse() * tangent.normalized());
+  };
+  if (input.start_speed > 0.0 && (input.start_state || input.geometry)) {
+    const Vec2 t = input.start_state
+                       ? Vec2(jacobian(input.arm, input.start_state->phi) * input.start_state->dphi)
+                       : input.geometry->segments().front().tangent(0.0);
+    out[0] = slope(angles.front(), t, "path.start_speed");
+  }
+  if (input.end_speed > 0.0 && input.geometry) {
+    const Segment& last = input.geometry->segments().back();
+    out[1] = slope(angles.back(), last.tangent(last.length), "path.end_speed");
+  }
+  return out;
+}
+
 void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalWorkspace& ws,
                    Result& result, OptimalSolution& plan) {
   const auto& arm = input.arm;
@@ -69,7 +99,8 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
   if (input.start_speed == 0.0) check_rest(input, result.knot_angles.front(), 0);
   if (input.end_speed == 0.0) check_rest(input, result.knot_angles.back(), n_knots - 1);
 
-  build_path(input.knots, result.knot_angles, plan.knot_s, plan.path);
+  build_path(input.knots, result.knot_angles, plan.knot_s, plan.path,
+             end_slopes(input, result.knot_angles));
   const double max_step = plan.knot_s.back() / options.min_stages;
   base_grid(arm, plan.path, plan.knot_s, max_step, ws.points);
   find_knots(ws.points, n_knots, plan.knot_grid);
@@ -141,12 +172,18 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
                   Result& result) {
   validate(options);
   // Without a jerk limit the path acceleration jumps from stage to stage: an end
-  // acceleration would hold for no time at all.
-  if (!problem.limits.jerk && (problem.start_acceleration || problem.end_acceleration))
+  // acceleration would hold for no time at all. The jerk-limited solve's start
+  // and bounds are built from rest to rest.
+  if (problem.start_acceleration || problem.end_acceleration)
     throw InputError(std::string(problem.start_acceleration ? "path.start_acceleration"
                                                             : "path.end_acceleration") +
-                     " needs limits.jerk: without a jerk limit the time-optimal acceleration "
-                     "jumps at every stage; remove it or set limits.jerk");
+                     ": the time-optimal law without a jerk limit jumps in acceleration at "
+                     "every stage, and the jerk-limited solve plans from rest to rest: remove it");
+  if (problem.limits.jerk && (problem.start_speed > 0.0 || problem.end_speed > 0.0))
+    throw InputError("limits.jerk with a moving end (path.start_speed " + num(problem.start_speed) +
+                     " m/s, path.end_speed " + num(problem.end_speed) +
+                     " m/s): the jerk-limited solve plans from rest to rest; remove limits.jerk "
+                     "or the end speeds");
   result = Result{};
   result.method = Method::optimal;
   result.problem = problem;

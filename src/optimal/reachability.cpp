@@ -3,10 +3,16 @@
 #include "multiversion.hpp"
 #include "optimal/lp.hpp"
 
+#include <twolink/optimal.hpp>
+
 #include <algorithm>
 #include <cmath>
 
 namespace twolink::detail {
+
+namespace {
+constexpr double kStartCapSlack = 2.0 * kOptimalLimitTolerance;
+}  // namespace
 
 double end_x(const StageConstraints& stages, bool start) {
   const Problem& p = stages.problem();
@@ -24,13 +30,18 @@ TWOLINK_HOT_PATH std::optional<std::size_t> controllable_sets(const StageConstra
   if (x_end > stages.cap(n) * (1.0 + kSetSlack)) return n;  // the end speed is beyond a limit
   k[n] = {x_end, x_end};                                    // the end speed (rest by default)
   Rows rows{};
+  const double x0 = end_x(stages, true);
   for (std::size_t i = n; i-- > 0;) {
     const int count = stages.rows(i, k[i + 1], rows);
-    k[i] = project(rows, count, stages.cap(i), stages.step(i));
+    // A start state sampled from a plan holds the limits to kOptimalLimitTolerance,
+    // so its x = sdot^2 may exceed the cap by twice that: it starts there all the same.
+    const double cap = i == 0 && x0 <= stages.cap(0) * (1.0 + kStartCapSlack)
+                           ? std::max(stages.cap(0), x0)
+                           : stages.cap(i);
+    k[i] = project(rows, count, cap, stages.step(i));
     if (!(k[i].lo <= k[i].hi) || !std::isfinite(k[i].hi)) return i;
   }
-  const double x0 = end_x(stages, true);
-  if (k[0].lo > x0 + kSetSlack || k[0].hi < x0 * (1.0 - kSetSlack)) return 0;  // nor at its speed
+  if (k[0].lo > x0 + kSetSlack || k[0].hi < x0 * (1.0 - kStartCapSlack)) return 0;  // nor at x0
   return std::nullopt;
 }
 
