@@ -141,7 +141,14 @@ void bind_config(py::module_& m) {
       .def_readwrite("joint_offset", &io::Config::joint_offset,
                      "[rad] the real arm's joint q = joint_direction * phi + joint_offset")
       .def_readwrite("joint_direction", &io::Config::joint_direction, "+1 or -1 per joint")
-      .def_readwrite("ros", &io::Config::ros, "PointBound: ros.max_points or ros.rate");
+      .def_readwrite("ros", &io::Config::ros, "PointBound: ros.max_points or ros.rate")
+      .def_property_readonly(
+          "path_warnings", [](const io::Config& c) { return c.path_notes.warnings; },
+          "Warnings from reading path (e.g. knots that turn by more than 30 degrees)")
+      .def_property_readonly(
+          "repeated_points_dropped",
+          [](const io::Config& c) { return c.path_notes.repeated_points_dropped; },
+          "Consecutive repeated points dropped from a points file");
   copyable(config);
 
   m.def(

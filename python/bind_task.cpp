@@ -38,15 +38,35 @@ void bind_task(py::module_& m) {
   geometry
       .def_static(
           "from_segments",
-          [](const Vec2& start, const py::list& segments) {
+          [](const Vec2& start, const py::list& segments,
+             const std::optional<std::vector<double>>& corners) {
             std::vector<SegmentSpec> specs;
             for (std::size_t i = 0; i < segments.size(); ++i)
               specs.push_back(segment_of(segments[i].cast<py::dict>(), i));
-            return GeometricPath::from_segments(start, specs);
+            std::vector<CornerRule> rules;
+            if (corners)
+              for (const double r : *corners) rules.push_back({r});
+            return GeometricPath::from_segments(start, specs, rules);
           },
-          arg("start"), arg("segments"),
+          arg("start"), arg("segments"), arg("corners") = py::none(),
           "start [y, z] [m], segments [{'line': {'to': [y, z]}} | {'arc': {'center': [y, z], "
-          "'sweep_deg': d}}, ...]")
+          "'sweep_deg': d}}, ...], corners: None (every corner stops) or one blend R [m] per "
+          "join (0: stop), as path.corner and a segment's corner")
+      .def_static(
+          "polyline",
+          [](const Array& points, double blend) {
+            const auto p = to_vec2s(points);
+            if (p.size() < 2) throw InputError("polyline needs at least 2 points");
+            std::vector<SegmentSpec> lines;
+            for (std::size_t i = 1; i < p.size(); ++i) lines.emplace_back(LineTo{p[i]});
+            return GeometricPath::from_segments(p.front(), lines,
+                                                std::vector<CornerRule>(lines.size() - 1, {blend}));
+          },
+          arg("points"), arg("blend") = 0.0,
+          "Straight lines between the (N, 2) points (path.polyline); blend R [m] at every "
+          "corner (path.corner: {blend: R}), 0: stop")
+      .def("corners", &GeometricPath::corners,
+           "Arc lengths [m] of the corners left (where the tangent turns)")
       .def("length", &GeometricPath::length, "[m]")
       .def_property_readonly(
           "knots", [](const GeometricPath& g) { return vec2s(g.knots()); },
@@ -84,6 +104,27 @@ void bind_task(py::module_& m) {
             p.arc_length_profile = prof;
           },
           "[(arc length [m], speed [m/s]), ...] or None (speed_profile: {arc_length: ...})");
+
+  py::class_<StartState> start_state(m, "StartState",
+                                     "A moving arm a plan starts from (start_state: {phi, dphi})");
+  start_state.def(py::init<>())
+      .def(py::init([](const Vec2& phi, const Vec2& dphi) {
+             return StartState{phi, dphi};
+           }),
+           arg("phi"), arg("dphi"))
+      .def_readwrite("phi", &StartState::phi, "[rad] (phi1, phi2)")
+      .def_readwrite("dphi", &StartState::dphi, "[rad/s] (dphi1, dphi2)");
+  copyable(start_state);
+  problem
+      .def_readwrite("start_speed", &Problem::start_speed,
+                     "[m/s] tip speed at the start (path.start_speed)")
+      .def_readwrite("end_speed", &Problem::end_speed,
+                     "[m/s] tip speed at the end (path.end_speed)")
+      .def_readwrite("start_acceleration", &Problem::start_acceleration,
+                     "[m/s^2] or None (path.start_acceleration)")
+      .def_readwrite("end_acceleration", &Problem::end_acceleration,
+                     "[m/s^2] or None (path.end_acceleration)")
+      .def_readwrite("start_state", &Problem::start_state, "StartState or None (start_state)");
 
   auto limits = py::reinterpret_borrow<py::class_<JointLimits>>(m.attr("JointLimits"));
   limits.def_readwrite("jerk", &JointLimits::jerk, "[rad/s^3] (JL1, JL2) or None")

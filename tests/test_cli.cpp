@@ -236,7 +236,7 @@ TEST_F(Cli, KnotsFileRelativeToTheConfigFolder) {
   fs::create_directories(work_ / "cfg" / "data");
   fs::copy_file(kTestData / "knots-61.csv", work_ / "cfg" / "data" / "knots-61.csv");
   const auto cfg =
-      file("cfg/plan.yaml", "path: {knots_file: data/knots-61.csv}\n" +
+      file("cfg/plan.yaml", "method: paper\npath: {knots_file: data/knots-61.csv}\n" +
                                 std::string("limits: {velocity: [0.35, 0.5], "
                                             "acceleration: [0.4, 0.8]}\n") +
                                 "tf: 25.132741228718345\nlinear_scaling: paper\n" + kPaperProfile);

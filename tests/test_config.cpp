@@ -340,7 +340,7 @@ TEST_F(ConfigErrors, KnotsFileIsAFolderOrUnreadable) {
 TEST_F(ConfigErrors, MalformedKnotsCsv) {
   file("knots.csv", "x,z\n1,1\n2,1\n");
   expect_invalid_config(kLimits + "path: {knots_file: knots.csv}\n",
-                        {"knots.csv:1", "header 'y,z'", "'x,z'"});
+                        {"knots.csv:1", "columns 'y,z'", "'x,z'", "no column 'y'"});
   file("knots.csv", "y,z\n1,1\n2\n");
   expect_invalid_config(kLimits + "path: {knots_file: knots.csv}\n",
                         {"knots.csv:3", "2 values", "'2'"});

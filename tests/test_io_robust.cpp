@@ -362,9 +362,10 @@ TEST_F(Csv, ByteOrderMarkAndCrlfAreAccepted) {
   EXPECT_EQ(knots[1], Vec2(2.0, 1.5));
   // A wrong header is shown without the mark.
   put("k.csv", "\xEF\xBB\xBFx,z\n1,1\n");
-  EXPECT_EQ(
-      input_error_message([&] { io::read_knots_csv(file.string()); }),
-      file.string() + ":1: expected the header 'y,z', got 'x,z' (column 1 is 'x', expected 'y')");
+  EXPECT_EQ(input_error_message([&] { io::read_knots_csv(file.string()); }),
+            file.string() +
+                ":1: expected the columns 'y,z' in the header, got 'x,z' (no column 'y'; "
+                "path.columns: [Y, Z] names the columns to read)");
 }
 
 TEST_F(Csv, MalformedValueNamesFileLineAndColumn) {

@@ -81,10 +81,23 @@ class SpeedProfile:
 
 class GeometricPath:
     @staticmethod
-    def from_segments(start: Vec2Like, segments: Sequence[Dict[str, Dict[str, Any]]]) -> GeometricPath: ...
+    def from_segments(start: Vec2Like, segments: Sequence[Dict[str, Dict[str, Any]]],
+                      corners: Optional[Sequence[float]] = None) -> GeometricPath: ...
+    @staticmethod
+    def polyline(points: npt.ArrayLike, blend: float = 0.0) -> GeometricPath: ...
+    def corners(self) -> List[float]: ...
     def length(self) -> float: ...
     knots: Array
     def copy(self) -> GeometricPath: ...
+
+class StartState:
+    phi: np.ndarray   # [rad]
+    dphi: np.ndarray  # [rad/s]
+    @overload
+    def __init__(self) -> None: ...
+    @overload
+    def __init__(self, phi: Vec2Like, dphi: Vec2Like) -> None: ...
+    def copy(self) -> StartState: ...
 
 class Problem:
     arm: ArmParams
@@ -96,6 +109,11 @@ class Problem:
     tolerance: Optional[float]                  # [m]
     speed_limit: Optional[float]                # [m/s]
     arc_length_profile: Optional[List[Tuple[float, float]]]  # [(m, m/s), ...]
+    start_speed: float                          # [m/s]
+    end_speed: float                            # [m/s]
+    start_acceleration: Optional[float]         # [m/s^2]
+    end_acceleration: Optional[float]           # [m/s^2]
+    start_state: Optional[StartState]
     @overload
     def __init__(self) -> None: ...
     @overload
@@ -156,6 +174,8 @@ class Config:
     joint_offset: np.ndarray      # [rad] q = joint_direction * phi + joint_offset
     joint_direction: np.ndarray   # +1 or -1 per joint
     ros: PointBound
+    path_warnings: List[str]
+    repeated_points_dropped: int
     def __init__(self) -> None: ...
     def copy(self) -> Config: ...
 

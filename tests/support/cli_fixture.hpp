@@ -41,7 +41,8 @@ const std::string kKnotsHeader = "knot,t,y,z,phi1,phi2,dphi1,dphi2,speed,profile
 const std::string kIterationsHeader = "iteration,tf,error_norm,lambda_norm";
 
 // A small valid configuration, in pieces so a case can replace one of them.
-const std::string kPath = "path: {knots: [[1.0, 1.0], [1.5, 1.5], [2.0, 1.0]]}\n";
+// The middle knot turns the chords by 22.6 degrees: below the warning on sharp knots.
+const std::string kPath = "path: {knots: [[1.0, 1.0], [1.5, 1.1], [2.0, 1.0]]}\n";
 const std::string kLimits = "limits: {velocity: [0.35, 0.5], acceleration: [0.4, 0.8]}\n";
 const std::string kProfile = "speed_profile: [[1, 0], [2, 0.2], [3, 0]]\n";
 const std::string kValid = kPath + kLimits;
@@ -166,8 +167,14 @@ class Cli : public test::TempFolderTest {
     return p;
   }
 
-  /// work/config.yaml
-  fs::path config(const std::string& yaml) { return file("config.yaml", yaml); }
+  /// work/config.yaml. The cases were written for the paper's method, the default
+  /// before `method: optimal` was: a configuration without `method:` gets
+  /// `method: paper` as its last line (the lines messages name stay as written).
+  fs::path config(const std::string& yaml) {
+    const bool has_method = yaml.rfind("method:", 0) == 0 || contains(yaml, "\nmethod:");
+    if (has_method || yaml.empty()) return file("config.yaml", yaml);
+    return file("config.yaml", yaml + (yaml.back() == '\n' ? "" : "\n") + "method: paper\n");
+  }
 
   /// Copies data/paper-61.yaml into the work folder.
   fs::path paper_config() {
