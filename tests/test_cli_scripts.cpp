@@ -21,8 +21,11 @@ using nlohmann::json;
 const std::string kCli = TWOLINK_CLI;
 
 // A small paper-method task: the paper's arm, three knots, no profile.
+// Written for the paper's method (the default before optimal was); last, so that
+// the path and limits lines can be taken alone.
 const std::string kTask = "path: {knots: [[1.3, 1.8], [1.29, 1.65], [1.0, 0.5]]}\n"
-                          "limits: {velocity: [0.35, 0.5], acceleration: [0.4, 0.8]}\n";
+                          "limits: {velocity: [0.35, 0.5], acceleration: [0.4, 0.8]}\n"
+                          "method: paper\n";
 
 std::string read_file(const fs::path& file) {
   std::ifstream in(file);
@@ -150,7 +153,7 @@ TEST_F(CliScripts, LimitsExceededIsExitThreeWithTheFolderWritten) {
   circle += "]}\nlimits: {velocity: [3, 5], acceleration: [10, 20]}\n"
             "speed_profile: [[1, 0.0], [7, 0.6], [30, 0.6], [37, 0.2], [44, 0.6], [67, 0.6], "
             "[73, 0.0]]\n"
-            "speed_fit: {enforce_limits: false}\n";
+            "speed_fit: {enforce_limits: false}\nmethod: paper\n";
   write("circle.yaml", circle);
   const Outcome exact = run("plan circle.yaml -o out -q");
   ASSERT_EQ(exact.code, 3) << exact.err;

@@ -418,7 +418,7 @@ TEST(DefaultMethod, OptimalUnlessTheFileSaysPaper) {
 class WorkPathsCli : public test::cli::Cli {};
 
 TEST_F(WorkPathsCli, KnotWarningOnlyWhenAPlanIsWritten) {
-  config(kArm + "path: {knots: " + kRectanglePoints + "}\n");
+  config("method: optimal\n" + kArm + "path: {knots: " + kRectanglePoints + "}\n");
   const auto ok = run({"plan", "config.yaml", "-o", "out"});
   ASSERT_EQ(ok.code, 0) << ok.err;
   EXPECT_THAT(ok.err, AllOf(::testing::StartsWith("warning: path.knots"), HasSubstr("knot 2")));
@@ -434,7 +434,7 @@ TEST_F(WorkPathsCli, KnotWarningOnlyWhenAPlanIsWritten) {
 
 TEST_F(WorkPathsCli, TheReportCountsTheRepeatedPoints) {
   file("cad.csv", "300,-100\n300,100\n300,100\n200,100\n");
-  config(kArm + "path: {polyline_file: cad.csv, unit: mm, corner: {blend: 0.005}}\n");
+  config("method: optimal\n" + kArm + "path: {polyline_file: cad.csv, unit: mm, corner: {blend: 0.005}}\n");
   const auto r = run({"plan", "config.yaml", "-o", "out"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("path: 1 repeated points dropped from"));

@@ -20,7 +20,9 @@ SMALL = ("path: {knots: [[1.0, 1.0], [1.5, 1.5], [2.0, 1.0]]}\n"
 
 
 def with_method(text, method):
-    return "method: %s\n%s" % (method, text)
+    """The configuration with its method set (replacing a `method:` line it has)."""
+    lines = [line for line in text.splitlines(True) if not line.startswith("method:")]
+    return "method: %s\n%s" % (method, "".join(lines))
 
 
 def read_csv(path):
