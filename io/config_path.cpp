@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 namespace twolink::io::detail {
 
@@ -22,7 +23,6 @@ namespace {
 // A number as written in messages: the shortest form that reads back the same.
 std::string num(double v) { return fmt::format("{}", v); }
 
-constexpr double kPi = 3.14159265358979323846;
 // Where an interior knot turns the chord direction by more than this, the spline
 // through the knots rounds a corner off visibly: the configuration is warned.
 constexpr double kKnotCornerWarning = 30.0;  // [deg]
@@ -101,7 +101,8 @@ void warn_knot_corners(const std::vector<Vec2>& knots, const char* key, PathNote
   std::size_t count = 0;
   for (std::size_t k = 1; k + 1 < knots.size(); ++k) {
     const Vec2 a = knots[k] - knots[k - 1], b = knots[k + 1] - knots[k];
-    const double turn = std::abs(std::atan2(a[0] * b[1] - a[1] * b[0], a.dot(b))) * 180.0 / kPi;
+    const double turn =
+        std::abs(std::atan2(a[0] * b[1] - a[1] * b[0], a.dot(b))) * 180.0 / std::numbers::pi;
     if (!(turn > kKnotCornerWarning)) continue;
     if (++count <= kWarnedKnots)
       named += std::string(named.empty() ? "" : ", ") + "knot " + std::to_string(k + 1) +
