@@ -434,7 +434,8 @@ TEST_F(WorkPathsCli, KnotWarningOnlyWhenAPlanIsWritten) {
 
 TEST_F(WorkPathsCli, TheReportCountsTheRepeatedPoints) {
   file("cad.csv", "300,-100\n300,100\n300,100\n200,100\n");
-  config("method: optimal\n" + kArm + "path: {polyline_file: cad.csv, unit: mm, corner: {blend: 0.005}}\n");
+  config("method: optimal\n" + kArm +
+         "path: {polyline_file: cad.csv, unit: mm, corner: {blend: 0.005}}\n");
   const auto r = run({"plan", "config.yaml", "-o", "out"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("path: 1 repeated points dropped from"));
