@@ -310,7 +310,7 @@ Config parse_config(const std::string& text, const std::string& source, const st
   for (const auto& assignment : overrides) apply_override(root, assignment);
   // The task's keys, and every registered method's option keys.
   std::set<std::string> keys{"method", "arm",         "elbow",  "path", "limits", "speed_profile",
-                             "output", "speed_limit", "joints", "ros",  "moves"};
+                             "output", "speed_limit", "joints", "ros",  "moves",  "start_state"};
   std::string method_names;
   for (const Method& m : registered_methods()) {
     for (const auto& k : method_entry(m).option_keys) keys.insert(k);
@@ -319,6 +319,9 @@ Config parse_config(const std::string& text, const std::string& source, const st
   r.only_keys(root, "", keys);
   Config c;
   auto& p = c.problem;
+  // Without `method:` a configuration plans time-optimally: the paper's method is
+  // the choice a file makes by name (the files that reproduce the paper do).
+  c.method.method = Method::optimal;
   if (const auto method = root["method"]) {
     const auto m = r.text(method, "method");
     if (const auto parsed = method_from_string(m))
@@ -342,10 +345,13 @@ Config parse_config(const std::string& text, const std::string& source, const st
   if (program && root["path"])
     r.fail(root["path"], "path",
            "and 'moves' exclude each other: give the path of each move under moves");
+  if (program && root["start_state"])
+    r.fail(root["start_state"], "start_state", "is for a single path: the moves start at rest");
   if (!program) {
     if (!root["path"]) r.fail(root, "the configuration", "needs the key 'path' (or 'moves')");
-    p.knots = read_path(r, root["path"], base_dir);
+    p.knots = read_path(r, root["path"], base_dir, &c.path_notes);
     read_path_geometry(r, root["path"], p);
+    if (const auto state = root["start_state"]) read_start_state(r, state, p);
   }
   if (!root["limits"]) r.fail(root, "the configuration", "needs the key 'limits'");
   p.limits = read_limits(r, root["limits"]);

@@ -66,6 +66,9 @@ Program read_program(const Reader& r, const YAML::Node& node, const std::string&
         r.fail(payload, item + ".payload", "must be a mass in kg >= 0");
       move.problem.payload_range.reset();  // its own payload, not the arm's range
     }
+    if (move.problem.start_speed != 0.0 || move.problem.end_speed != 0.0)
+      r.fail(path, item + ".path",
+             "start_speed and end_speed are for a single path: the moves meet at rest");
     program.moves.push_back(std::move(move));
   }
   return program;

@@ -125,9 +125,14 @@ void read_joints(const Reader& r, const YAML::Node& node, Config& c);
 PointBound read_ros(const Reader& r, const YAML::Node& node);
 
 // The path readers (config_path.cpp).
-std::vector<Vec2> read_path(const Reader& r, const YAML::Node& node, const std::string& base_dir);
+// The path's points; `notes` (if given) collects the repeated points a file
+// dropped and the warnings on knots that turn sharply.
+std::vector<Vec2> read_path(const Reader& r, const YAML::Node& node, const std::string& base_dir,
+                            PathNotes* notes = nullptr);
 void read_path_geometry(const Reader& r, const YAML::Node& node, Problem& p);
 std::array<Vec2, 2> read_position_limits(const Reader& r, const YAML::Node& node);
+// `start_state: {phi: [p1, p2], dphi: [v1, v2]}` [rad, rad/s].
+void read_start_state(const Reader& r, const YAML::Node& node, Problem& p);
 ArcLengthProfile read_arc_length_profile(const Reader& r, const YAML::Node& node);
 
 // `speed_limit` and `speed_profile` of a mapping (the root, or a move) into p,

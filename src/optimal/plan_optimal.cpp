@@ -19,6 +19,8 @@
 #include "optimal/workspace.hpp"
 #include "stop.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -56,6 +58,44 @@ void check_profile_moves(const Problem& input) {
 // this much so that a dense sampling of the motion never finds more.
 constexpr double kStageTorqueMargin = 1e-5;  // relative
 
+// Why no motion starts or ends at a moving end's speed, for the message.
+std::string moving_end_note(const Problem& input, std::size_t stuck, std::size_t stages) {
+  if (stuck == 0 && input.start_speed > 0.0)
+    return ": path.start_speed " + num(input.start_speed) +
+           " m/s is beyond the limits there or too fast to reach the end";
+  if (stuck == stages && input.end_speed > 0.0)
+    return ": path.end_speed " + num(input.end_speed) + " m/s is beyond the limits there";
+  return "";
+}
+
+// phi_s at a moving end: the joint path leaves (or enters) along the start
+// state's tip velocity or the geometry's tangent at unit tip speed per unit s, so
+// that plans meeting there at one speed meet with one joint velocity.
+EndSlopes end_slopes(const Problem& input, const std::vector<Vec2>& angles) {
+  EndSlopes out;
+  const auto slope = [&](const Vec2& phi, const Vec2& tangent, const char* key) {
+    const Mat2 jac = jacobian(input.arm, phi);
+    // Below this |det J| / (l1 l2) the tip cannot move along every direction.
+    constexpr double kSingular = 1e-9;
+    if (std::abs(jac.determinant()) < kSingular * input.arm.l1 * input.arm.l2)
+      throw InputError(std::string(key) + ": the arm is stretched out or folded at that end " +
+                       tip_at(input.arm, phi) +
+                       ": a moving end needs a pose that can move the tip");
+    return Vec2(jac.inverse() * tangent.normalized());
+  };
+  if (input.start_speed > 0.0 && (input.start_state || input.geometry)) {
+    const Vec2 t = input.start_state
+                       ? Vec2(jacobian(input.arm, input.start_state->phi) * input.start_state->dphi)
+                       : input.geometry->segments().front().tangent(0.0);
+    out[0] = slope(angles.front(), t, "path.start_speed");
+  }
+  if (input.end_speed > 0.0 && input.geometry) {
+    const Segment& last = input.geometry->segments().back();
+    out[1] = slope(angles.back(), last.tangent(last.length), "path.end_speed");
+  }
+  return out;
+}
+
 void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalWorkspace& ws,
                    Result& result, OptimalSolution& plan) {
   const auto& arm = input.arm;
@@ -63,10 +103,11 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
   const std::size_t n_knots = input.knots.size();
   plan.options = options;
   result.knot_angles = inverse_kinematics(arm, input.knots, input.elbow);
-  check_rest(input, result.knot_angles.front(), 0);
-  check_rest(input, result.knot_angles.back(), n_knots - 1);
+  if (input.start_speed == 0.0) check_rest(input, result.knot_angles.front(), 0);
+  if (input.end_speed == 0.0) check_rest(input, result.knot_angles.back(), n_knots - 1);
 
-  build_path(input.knots, result.knot_angles, plan.knot_s, plan.path);
+  build_path(input.knots, result.knot_angles, plan.knot_s, plan.path,
+             end_slopes(input, result.knot_angles));
   const double max_step = plan.knot_s.back() / options.min_stages;
   base_grid(arm, plan.path, plan.knot_s, max_step, ws.points);
   find_knots(ws.points, n_knots, plan.knot_grid);
@@ -77,6 +118,7 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
     if (const auto stuck = solve(*stages, ws))
       throw Infeasible{"the limits admit no motion " +
                        where(arm, plan.knot_s, stages->grid(*stuck)) +
+                       moving_end_note(input, *stuck, stages->stages()) +
                        (input.limits.torque ? ": check limits.torque against gravity there" : "")};
   };
   solve_grid();
@@ -167,6 +209,19 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
     throw InputError(
         "arm.mb: a payload range with limits.torque is not kept by the jerk-limited solve "
         "(limits.jerk): give one payload, or remove limits.jerk");
+  // Without a jerk limit the path acceleration jumps from stage to stage: an end
+  // acceleration would hold for no time at all. The jerk-limited solve's start
+  // and bounds are built from rest to rest.
+  if (problem.start_acceleration || problem.end_acceleration)
+    throw InputError(std::string(problem.start_acceleration ? "path.start_acceleration"
+                                                            : "path.end_acceleration") +
+                     ": the time-optimal law without a jerk limit jumps in acceleration at "
+                     "every stage, and the jerk-limited solve plans from rest to rest: remove it");
+  if (problem.limits.jerk && (problem.start_speed > 0.0 || problem.end_speed > 0.0))
+    throw InputError("limits.jerk with a moving end (path.start_speed " + num(problem.start_speed) +
+                     " m/s, path.end_speed " + num(problem.end_speed) +
+                     " m/s): the jerk-limited solve plans from rest to rest; remove limits.jerk "
+                     "or the end speeds");
   result = Result{};
   result.method = Method::optimal;
   result.problem = problem;

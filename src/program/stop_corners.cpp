@@ -102,6 +102,16 @@ std::vector<Problem> split_at_stop_corners(const Problem& problem) {
     piece.set_knots(knots, arc);
     part.knots = std::move(knots);
     part.geometry = std::move(piece);
+    // A moving start or end belongs to the whole path: the parts meet at rest.
+    if (k > 0) {
+      part.start_speed = 0.0;
+      part.start_acceleration.reset();
+      part.start_state.reset();
+    }
+    if (k + 2 < ends.size()) {
+      part.end_speed = 0.0;
+      part.end_acceleration.reset();
+    }
     parts.push_back(std::move(part));
   }
   return parts;
