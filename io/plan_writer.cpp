@@ -44,8 +44,8 @@ void add_task_checks(json& s, json& final_, const Result& r) {
   s["path_refinements"] = r.path_refinements;
   s["speed_limit"] = in.speed_limit ? json(*in.speed_limit) : json(nullptr);
   final_["max_path_deviation"] = r.max_path_deviation ? json(*r.max_path_deviation) : json(nullptr);
-  final_["max_chord_deviation"] =
-      r.max_chord_deviation ? json(*r.max_chord_deviation) : json(nullptr);
+  const auto chord_deviation = r.max_chord_deviation();
+  final_["max_chord_deviation"] = chord_deviation ? json(*chord_deviation) : json(nullptr);
   final_["max_tip_speed"] = r.max_tip_speed();
   final_["speed_limit_ok"] =
       r.checks.tip_speed_ratio ? json(r.checks.holds(LimitKind::speed_limit)) : json(nullptr);

@@ -143,10 +143,7 @@ void plan_branch(const Problem& problem, const MethodOptions& options, const Met
     return;
   }
   method(p, result);
-  if (result.has_motion()) {
-    detail::check_position_limits(result);
-    result.max_chord_deviation = detail::max_chord_deviation(result);
-  }
+  if (result.has_motion()) detail::check_position_limits(result);
 }
 
 void plan_elbow(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,

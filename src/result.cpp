@@ -4,6 +4,7 @@
 
 #include "check.hpp"
 #include "limit_checks.hpp"
+#include "path_refinement.hpp"
 #include "peak_search.hpp"
 
 #include <algorithm>
@@ -152,6 +153,11 @@ double Result::tip_speed(double t) const {
 std::optional<double> Result::profile_speed(double t) const {
   if (!problem.profile || !has_motion()) return std::nullopt;
   return method_entry(method).profile_speed(*this, std::clamp(t, 0.0, duration));
+}
+
+std::optional<double> Result::max_chord_deviation() const {
+  if (problem.geometry || !has_motion() || problem.knots.size() < 2) return std::nullopt;
+  return detail::max_chord_deviation(*this);
 }
 
 Vec2 Result::max_torque() const {

@@ -110,7 +110,7 @@ TEST(StopCorners, TangentJoinsAreNoCorners) {
   EXPECT_NE(r.details_as<OptimalDetails>(), nullptr);
 }
 
-// The three-move pick-and-place program.
+// A three-move pick-and-place program: pick, carry along an arc, return empty.
 const std::string kProgram =
     "method: optimal\n"
     "speed_limit: 1.0\n"

@@ -283,8 +283,9 @@ TEST(KnotCorners, TheFiveKnotRectangleWarnsAndReportsItsChordDeviation) {
   const Result r = plan(c.problem, c.method);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   // The splines leave the chords by centimetres at 90 degree corners.
-  ASSERT_TRUE(r.max_chord_deviation);
-  EXPECT_GT(*r.max_chord_deviation, 0.01);
+  const auto chord_deviation = r.max_chord_deviation();
+  ASSERT_TRUE(chord_deviation);
+  EXPECT_GT(*chord_deviation, 0.01);
   double dense = 0.0;
   for (const auto& s : sample(r, kDenseRate)) {
     double d = 1e9;
@@ -296,13 +297,13 @@ TEST(KnotCorners, TheFiveKnotRectangleWarnsAndReportsItsChordDeviation) {
     dense = std::max(dense, d);
   }
   // Measured per chord, it is at least the distance to the nearest chord.
-  EXPECT_GE(*r.max_chord_deviation, dense * (1.0 - 1e-9));
+  EXPECT_GE(*chord_deviation, dense * (1.0 - 1e-9));
   // Gentle knots and exact geometries do not warn.
   EXPECT_TRUE(config("path: {knots: [[0.3, 0.0], [0.31, 0.05], [0.3, 0.1]]}\n")
                   .path_notes.warnings.empty());
   const auto poly = config("path: {polyline: " + kRectanglePoints + "}\n");
   EXPECT_TRUE(poly.path_notes.warnings.empty());
-  EXPECT_FALSE(plan(poly.problem, poly.method).max_chord_deviation);
+  EXPECT_FALSE(plan(poly.problem, poly.method).max_chord_deviation());
 }
 
 // --- Moving ends ------------------------------------------------------------------

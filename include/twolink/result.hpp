@@ -86,10 +86,6 @@ class Result {
   /// the continuous motion (never below a dense sampling's); nullopt without a
   /// geometry (plain knots: no exact path to measure against).
   std::optional<double> max_path_deviation;
-  /// [m] largest distance of the planned tip path from the straight chords
-  /// between consecutive knots, for a path of plain knots (no geometry): how far
-  /// the splines round the knots' corners off. nullopt with a geometry.
-  std::optional<double> max_chord_deviation;
   /// Rounds of "plan, measure, insert knots" the geometry needed (0: none).
   int path_refinements = 0;
   /// A program's moves in time order (program.hpp); empty for a single move.
@@ -123,6 +119,12 @@ class Result {
 
   /// Times where the motion's pieces join (a derivative may jump there).
   std::span<const double> breaks() const { return motion.breaks(); }
+  /// [m] largest distance of the planned tip path from the straight chords
+  /// between consecutive knots, for a path of plain knots (no geometry): how far
+  /// the splines round the knots' corners off; nullopt with a geometry or without
+  /// a motion. Computed when asked (a continuous search on every knot interval,
+  /// more than a plan of path H costs), as the writers do.
+  std::optional<double> max_chord_deviation() const;
   /// max |tau_j| over the continuous motion and the rest states before and after
   /// it [N m], by sampling each piece and refining every local peak: O(pieces).
   /// With a payload range, the larger of its two ends (which bound every
