@@ -38,7 +38,7 @@ limits:
 speed_limit: 2.0
 )";
 
-// Four lines with four corners the joint splines round off.
+// Four lines with four corners, where the tip stops (the default corner).
 const std::string kRectangle = R"(
 method: optimal
 arm: {l1: 0.4, l2: 0.3, lc1: 0.2, lc2: 0.15, m1: 5.0, m2: 3.0, ma: 2.0, mb: 1.0, I1: 0.0667,
