@@ -23,6 +23,8 @@ StageConstraints::StageConstraints(const Problem& problem, const JointPath& path
   if (const auto& range = problem_.payload_range) {
     payload_shift_ = {range->lightest - problem_.arm.mb, range->heaviest - problem_.arm.mb};
     payload_ends_ = 2;
+    // The per-kg coefficients only the rows and checks of a range read.
+    for (PathPoint& p : ws_.points) add_payload_coefficients(problem_.arm, p);
   }
   // The stage midpoints, once per grid and not once per check round, where the
   // torque check needs them; here already where the tip arc length needs them too.
@@ -65,8 +67,10 @@ void StageConstraints::add_mid_points() const {
   // push_back, not resize: a resize would first zero every point.
   ws_.mid_points.clear();
   ws_.mid_points.reserve(n_);
-  for (std::size_t i = 0; i < n_; ++i)
+  for (std::size_t i = 0; i < n_; ++i) {
     ws_.mid_points.push_back(path_point(problem_.arm, path_, grid(i).piece, mid_s(i)));
+    if (payload_ends_ == 2) add_payload_coefficients(problem_.arm, ws_.mid_points.back());
+  }
 }
 
 double StageConstraints::base_x_cap(std::size_t k) const {

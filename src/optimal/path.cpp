@@ -39,17 +39,28 @@ PathPoint path_point(const ArmParams& arm, const JointPath& path, std::size_t pi
   p.A = m * p.d1;
   p.B = m * p.d2 + Vec2(-a.a13 * (2.0 * p.d1[0] + p.d1[1]) * p.d1[1], a.a13 * p.d1[0] * p.d1[0]);
   p.g = Vec2(a.a14, a.a24) * arm.g;
+  // The payload's share stays zero unless a payload range asks for it
+  // (add_payload_coefficients): most plans have none, and it costs a second set
+  // of dynamics coefficients per point.
+  p.Ap = p.Bp = p.gp = Vec2::Zero();
+  return p;
+}
+
+void add_payload_coefficients(const ArmParams& arm, PathPoint& p) {
   ArmParams per_kg{};  // the payload's share of the coefficients: 1 kg at the tip, nothing else
   per_kg.l1 = arm.l1;
   per_kg.l2 = arm.l2;
   per_kg.lc1 = per_kg.lc2 = per_kg.m1 = per_kg.m2 = 0.0;
   per_kg.mb = 1.0;
-  const auto ap = dynamics_coefficients(per_kg, s2, c2, c1, c12);
+  // The sines and cosines as path_point forms them, so the sums round alike.
+  const double s1 = std::sin(p.phi[0]), c1 = std::cos(p.phi[0]);
+  const double s2 = std::sin(p.phi[1]), c2 = std::cos(p.phi[1]);
+  const auto ap = dynamics_coefficients(per_kg, s2, c2, c1, c1 * c2 - s1 * s2);
+  Mat2 m;
   m << ap.a11, ap.a12, ap.a12, ap.a22;
   p.Ap = m * p.d1;
   p.Bp = m * p.d2 + Vec2(-ap.a13 * (2.0 * p.d1[0] + p.d1[1]) * p.d1[1], ap.a13 * p.d1[0] * p.d1[0]);
   p.gp = Vec2(ap.a14, ap.a24) * arm.g;
-  return p;
 }
 
 void build_path(const std::vector<Vec2>& knots, const std::vector<Vec2>& knot_angles,

@@ -29,11 +29,15 @@ struct PathPoint {
   Vec2 A, B, g;       // joint torque tau = A u + B x + g [N m]
   // Torque per kg of tip payload: with the payload arm.mb + dm the torque is
   // tau + dm (Ap u + Bp x + gp), since the dynamics are linear in the masses.
+  // Zero from path_point; add_payload_coefficients sets them.
   Vec2 Ap, Bp, gp;
 };
 
 /// The path point at s, which lies in spline piece `piece`.
 PathPoint path_point(const ArmParams& arm, const JointPath& path, std::size_t piece, double s);
+
+/// Sets p.Ap, p.Bp and p.gp (only a payload range needs them).
+void add_payload_coefficients(const ArmParams& arm, PathPoint& p);
 
 /// phi_s at the start and end of the path where it is given (a moving end).
 using EndSlopes = std::array<std::optional<Vec2>, 2>;
