@@ -17,27 +17,6 @@ namespace {
 
 using namespace twolink;
 
-const std::string kPickPlace = R"(
-method: optimal
-arm: {l1: 0.325, l2: 0.275, lc1: 0.16, lc2: 0.12, m1: 4.0, m2: 2.0, ma: 1.5, mb: 0.5,
-      I1: 0.035, I2: 0.0126, g: 0.0}
-elbow: auto
-path:
-  start: [0.30, -0.20]
-  segments:
-    - line: {to: [0.30, -0.05]}
-    - line: {to: [0.30, 0.05]}
-    - arc: {center: [0.20, 0.05], sweep_deg: 90}
-    - line: {to: [0.10, 0.15]}
-  tolerance: 1.0e-4
-limits:
-  velocity: [6.0, 8.0]
-  acceleration: [30.0, 50.0]
-  torque: [20.0, 8.0]
-  position: [[-2.6, 2.6], [-2.6, 2.6]]
-speed_limit: 2.0
-)";
-
 // Four lines with four corners, where the tip stops (the default corner).
 const std::string kRectangle = R"(
 method: optimal
@@ -54,25 +33,6 @@ path:
 limits: {velocity: [3.0, 5.0], acceleration: [10.0, 20.0]}
 )";
 
-// examples/vertical-lift/vertical-lift.yaml: a 2 kg payload lifted against gravity.
-const std::string kLift = R"(
-method: optimal
-arm: {l1: 0.5, l2: 0.4, lc1: 0.25, lc2: 0.2, m1: 4.0, m2: 2.5, ma: 1.5, mb: 2.0, I1: 0.0833,
-      I2: 0.0333, g: 9.81}
-elbow: negative
-path:
-  start: [0.70, -0.20]
-  segments:
-    - line: {to: [0.70, 0.10]}
-    - arc: {center: [0.50, 0.10], sweep_deg: 90}
-    - line: {to: [0.30, 0.30]}
-  tolerance: 1.0e-4
-limits:
-  velocity: [2.0, 3.0]
-  acceleration: [8.0, 12.0]
-  torque: [90.0, 30.0]
-)";
-
 // A whole circle of radius 0.15 m in front of a SCARA-like arm.
 const std::string kCircle = R"(
 method: optimal
@@ -86,20 +46,34 @@ path:
 limits: {velocity: [3.0, 5.0], acceleration: [10.0, 20.0]}
 )";
 
-void run(benchmark::State& state, const std::string& yaml, const io::Overrides& overrides = {}) {
-  const io::Config config = io::parse_config(yaml, "benchmark", ".", overrides);
+// The example files the benchmarks share with the tests.
+std::string example(const char* relative) {
+  return std::string(TWOLINK_SOURCE_DIR) + "/" + relative;
+}
+const char* const kPickPlace = "examples/pick-place/pick-place.yaml";
+// A 2 kg payload lifted against gravity with torque limits.
+const char* const kLift = "examples/vertical-lift/vertical-lift.yaml";
+
+// Plans `config` repeatedly, with the grid and the refinement rounds as counters.
+void run(benchmark::State& state, const io::Config& config) {
   const Result result = bench::plan_repeatedly(state, config.problem, config.method);
   state.counters["grid"] = static_cast<double>(result.motion.law.s.size());
   state.counters["path_rounds"] = result.path_refinements;
 }
-
-void BM_PickPlaceOptimal(benchmark::State& state) { run(state, kPickPlace); }
-void BM_PickPlaceJerk(benchmark::State& state) {
-  run(state, kPickPlace, {"limits.jerk=[500, 800]"});
+void run_text(benchmark::State& state, const std::string& yaml) {
+  run(state, io::parse_config(yaml, "benchmark", "."));
 }
-void BM_RectangleOptimal(benchmark::State& state) { run(state, kRectangle); }
-void BM_LiftOptimal(benchmark::State& state) { run(state, kLift); }
-void BM_CircleOptimal(benchmark::State& state) { run(state, kCircle); }
+void run_file(benchmark::State& state, const char* file, const io::Overrides& overrides = {}) {
+  run(state, io::load_config_file(example(file), overrides));
+}
+
+void BM_PickPlaceOptimal(benchmark::State& state) { run_file(state, kPickPlace); }
+void BM_PickPlaceJerk(benchmark::State& state) {
+  run_file(state, kPickPlace, {"limits.jerk=[500, 800]"});
+}
+void BM_RectangleOptimal(benchmark::State& state) { run_text(state, kRectangle); }
+void BM_LiftOptimal(benchmark::State& state) { run_file(state, kLift); }
+void BM_CircleOptimal(benchmark::State& state) { run_text(state, kCircle); }
 
 BENCHMARK(BM_PickPlaceOptimal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PickPlaceJerk)->Unit(benchmark::kMillisecond);

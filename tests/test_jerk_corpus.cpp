@@ -40,26 +40,9 @@ constexpr double kLimitSlack = 1e-3;  // relative: the optimal method's limit to
 constexpr double kJerkDurationSlack = 5e-3;  // relative
 constexpr double kPathHLow = 10.7146, kPathHMid = 8.06453, kPathHHigh = 7.40625;
 
-const char* kPickPlace = R"(
-method: optimal
-arm: {l1: 0.325, l2: 0.275, lc1: 0.16, lc2: 0.12, m1: 4.0, m2: 2.0, ma: 1.5, mb: 0.5,
-      I1: 0.035, I2: 0.0126, g: 0.0}
-elbow: auto
-path:
-  start: [0.30, -0.20]
-  segments:
-    - line: {to: [0.30, -0.05]}
-    - line: {to: [0.30, 0.05]}
-    - arc: {center: [0.20, 0.05], sweep_deg: 90}
-    - line: {to: [0.10, 0.15]}
-  tolerance: 1.0e-4
-limits:
-  velocity: [6.0, 8.0]
-  acceleration: [30.0, 50.0]
-  torque: [20.0, 8.0]
-  position: [[-2.6, 2.6], [-2.6, 2.6]]
-speed_limit: 2.0
-)";
+// The pick-and-place of four segments (line, line, quarter arc, line), shared
+// with the benchmarks.
+const char* const kPickPlace = TWOLINK_SOURCE_DIR "/examples/pick-place/pick-place.yaml";
 
 std::uint64_t env_or(const char* name, std::uint64_t fallback) {
   const char* value = std::getenv(name);
@@ -144,9 +127,8 @@ class PickPlaceJerk : public ::testing::TestWithParam<double> {};
 
 TEST_P(PickPlaceJerk, ConvergesOnItsGeometry) {
   const double jerk = GetParam();
-  io::Config c = io::parse_config(
-      kPickPlace, "pick-and-place", ".",
-      {"limits.jerk=[" + std::to_string(jerk) + ", " + std::to_string(1.6 * jerk) + "]"});
+  io::Config c = io::load_config_file(kPickPlace, {"limits.jerk=[" + std::to_string(jerk) + ", " +
+                                                   std::to_string(1.6 * jerk) + "]"});
   c.method.optimal.jerk.time_limit *= time_limit_scale();
   const Result r = plan(c.problem, c.method);
   expect_converged(r);
@@ -245,8 +227,8 @@ TEST(JerkCorpus, RandomTasksEndWithAnHonestStatus) {
 // A time limit shorter than the jerk-free pass alone: the first solve stops at
 // once, and the plan ends not_converged, naming the option, with no motion.
 TEST(JerkCorpus, TimeLimitEndsThePlanSayingWhatWasReached) {
-  io::Config c = io::parse_config(kPickPlace, "pick-and-place", ".",
-                                  {"limits.jerk=[500, 800]", "optimal.jerk.time_limit=1.0e-6"});
+  io::Config c = io::load_config_file(kPickPlace,
+                                      {"limits.jerk=[500, 800]", "optimal.jerk.time_limit=1.0e-6"});
   EXPECT_DOUBLE_EQ(c.method.optimal.jerk.time_limit, 1e-6);
   const Result r = plan(c.problem, c.method);
   EXPECT_EQ(r.status.code, StatusCode::not_converged);
@@ -264,10 +246,8 @@ TEST(JerkCorpus, TimeLimitEndsThePlanSayingWhatWasReached) {
 // Read from the configuration and checked there, naming the key and the value.
 TEST(JerkCorpus, TimeLimitMustBePositive) {
   for (const char* bad : {"0", "-1", ".nan", ".inf"}) {
-    const std::string message = test::input_error_message([&] {
-      io::parse_config(kPickPlace, "pick-and-place", ".",
-                       {std::string("optimal.jerk.time_limit=") + bad});
-    });
+    const std::string message = test::input_error_message(
+        [&] { io::load_config_file(kPickPlace, {std::string("optimal.jerk.time_limit=") + bad}); });
     EXPECT_NE(message.find("optimal.jerk.time_limit must be a positive, finite time"),
               std::string::npos)
         << bad << ": " << message;
@@ -279,7 +259,7 @@ TEST(JerkCorpus, TimeLimitMustBePositive) {
   EXPECT_EQ(planner.plan(path_h(Vec2(0.5, 1.0)), o, r).code, StatusCode::invalid_input);
   EXPECT_NE(r.status.message.find("got -2 s"), std::string::npos) << r.status.message;
   EXPECT_NE(test::input_error_message([] {
-              io::parse_config(kPickPlace, "pick-and-place", ".", {"optimal.jerk.limit=1"});
+              io::load_config_file(kPickPlace, {"optimal.jerk.limit=1"});
             }).find("limit"),
             std::string::npos);
 }

@@ -48,7 +48,7 @@ inline bool pure(const Row& row, double d) {
 inline Interval project(const Rows& rows, int count, double x_cap, double d) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double lo = 0.0, hi = x_cap;
-  std::array<double, kMaxRows> pl{}, pu{}, q{};
+  std::array<double, kMaxRows> pl, pu, q;  // only the first `lines` are read
   std::size_t lines = 0;
   for (int r = 0; r < count; ++r) {
     const Row& row = rows[static_cast<std::size_t>(r)];
@@ -70,24 +70,33 @@ inline Interval project(const Rows& rows, int count, double x_cap, double d) {
     ++lines;
   }
   // The tightest bounds kept as fractions num / den (den > 0), divided once at
-  // the end: this loop is the planner's hot spot.
+  // the end: this loop is the planner's hot spot. Each pair of rows r < k gives
+  // two conditions with one slope s = q_r - q_k: pl_r + q_r x <= pu_k + q_k x
+  // (s x <= pu_k - pl_r) and pl_k + q_k x <= pu_r + q_r x (-s x <= pu_r - pl_k).
   double hi_num = hi, hi_den = 1.0, lo_num = lo, lo_den = 1.0;
+  const auto upper = [&](double num, double den) {  // x <= num / den, den > 0
+    if (num * hi_den < hi_num * den) {
+      hi_num = num;
+      hi_den = den;
+    }
+  };
+  const auto lower = [&](double num, double den) {  // x >= num / den, den > 0
+    if (num * lo_den > lo_num * den) {
+      lo_num = num;
+      lo_den = den;
+    }
+  };
   for (std::size_t r = 0; r < lines; ++r) {
-    for (std::size_t k = 0; k < lines; ++k) {
-      if (r == k) continue;
-      // pl_r + q_r x <= pu_k + q_k x
-      const double slope = q[r] - q[k], gap = pu[k] - pl[r];
+    for (std::size_t k = r + 1; k < lines; ++k) {
+      const double slope = q[r] - q[k];
+      const double gap_rk = pu[k] - pl[r], gap_kr = pu[r] - pl[k];
       if (slope > 0.0) {
-        if (gap * hi_den < hi_num * slope) {
-          hi_num = gap;
-          hi_den = slope;
-        }
+        upper(gap_rk, slope);
+        lower(-gap_kr, slope);
       } else if (slope < 0.0) {
-        if (gap * lo_den < lo_num * slope) {
-          lo_num = -gap;
-          lo_den = -slope;
-        }
-      } else if (gap < 0.0) {
+        upper(gap_kr, -slope);
+        lower(-gap_rk, -slope);
+      } else if (gap_rk < 0.0 || gap_kr < 0.0) {
         return {kInf, -kInf};
       }
     }
