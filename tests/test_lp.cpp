@@ -30,6 +30,8 @@ using twolink::detail::Rows;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFeasible = 1e-9;  // brute force: a vertex this close to every row is feasible
 constexpr double kMatch = 1e-7;     // relative agreement of project() with the brute force
+// max_u multiplies by 1 / a where the check divides by a: two roundings, a few ulp.
+constexpr double kReciprocalRoundOff = 8.0 * std::numeric_limits<double>::epsilon();
 
 bool empty(const Interval& k) { return !(k.lo <= k.hi); }
 
@@ -174,7 +176,7 @@ TEST(LpRandom, ProjectMatchesVertexEnumeration) {
         u_lo = std::max(u_lo, std::min(p, q));
         u_hi = std::min(u_hi, std::max(p, q));
       }
-      ASSERT_EQ(u, u_hi);
+      ASSERT_NEAR(u, u_hi, kReciprocalRoundOff * std::max(1.0, std::abs(u_hi)));
       ASSERT_LE(u_lo, u + 1e-7 * std::max(1.0, std::abs(u)));
     }
   }

@@ -40,6 +40,13 @@ inline bool pure(const Row& row, double d) {
   return std::abs(row.a) <= kPureRow * std::abs(row.b) * d;
 }
 
+// 1 / a for a row's u coefficient a != 0, but huge where 1 / a overflows (a
+// subnormal a): there inf would turn a zero b into NaN.
+inline double reciprocal(double a) {
+  const double inv = 1.0 / a;
+  return std::isfinite(inv) ? inv : std::copysign(std::numeric_limits<double>::max(), a);
+}
+
 // The x in [0, x_cap] for which some u satisfies the first `count` rows: exact,
 // by eliminating u (Fourier-Motzkin). Each row with a != 0 confines u to
 // [pl + q x, pu + q x]; a u exists iff every lower line lies below every upper
@@ -64,9 +71,12 @@ inline Interval project(const Rows& rows, int count, double x_cap, double d) {
       }
       continue;
     }
-    q[lines] = -row.b / row.a;
-    pl[lines] = (row.a > 0.0 ? row.lo : row.hi) / row.a;
-    pu[lines] = (row.a > 0.0 ? row.hi : row.lo) / row.a;
+    // One division a row, independent of the next stage's set (the target row's
+    // bounds), so that it stays off the chain from one stage to the next.
+    const double inv = reciprocal(row.a);
+    q[lines] = -row.b * inv;
+    pl[lines] = (row.a > 0.0 ? row.lo : row.hi) * inv;
+    pu[lines] = (row.a > 0.0 ? row.hi : row.lo) * inv;
     ++lines;
   }
   // The tightest bounds kept as fractions num / den (den > 0), divided once at
@@ -115,7 +125,8 @@ inline double max_u(const Rows& rows, int count, double x, double d) {
   for (int r = 0; r < count; ++r) {
     const Row& row = rows[static_cast<std::size_t>(r)];
     if (pure(row, d)) continue;
-    u = std::min(u, ((row.a > 0.0 ? row.hi : row.lo) - row.b * x) / row.a);
+    // Times the reciprocal: the division does not wait for x (the last stage's end).
+    u = std::min(u, ((row.a > 0.0 ? row.hi : row.lo) - row.b * x) * reciprocal(row.a));
   }
   return u;
 }
