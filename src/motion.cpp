@@ -48,16 +48,22 @@ TimeLaw::Point TimeLaw::at(double time) const {
 
 Motion Motion::in_time(const std::array<CubicSpline, 2>& splines) {
   Motion m;
-  m.path = splines;
-  const auto& x = splines[0].x();
-  const std::size_t n = x.size();
-  m.law.s = x;
-  m.law.t.resize(n);
-  for (std::size_t i = 0; i < n; ++i) m.law.t[i] = x[i] - x.front();
-  m.law.sdot.assign(n, 1.0);
-  m.law.sddot.assign(n - 1, 0.0);
-  m.law.sdddot.assign(n - 1, 0.0);
+  in_time(splines[0], splines[1], m);
   return m;
+}
+
+void Motion::in_time(const CubicSpline& joint0, const CubicSpline& joint1, Motion& out) {
+  out.path[0] = joint0;
+  out.path[1] = joint1;
+  const auto& x = joint0.x();
+  const std::size_t n = x.size();
+  auto& law = out.law;
+  law.s = x;
+  law.t.resize(n);
+  for (std::size_t i = 0; i < n; ++i) law.t[i] = x[i] - x.front();
+  law.sdot.assign(n, 1.0);
+  law.sddot.assign(n - 1, 0.0);
+  law.sdddot.assign(n - 1, 0.0);
 }
 
 std::size_t Motion::piece_at(double t) const { return interval_of(law.t, t); }

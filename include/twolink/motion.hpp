@@ -51,6 +51,9 @@ class Motion {
 
   /// A joint trajectory already in time (s = t - t0): the paper's splines.
   static Motion in_time(const std::array<CubicSpline, 2>& splines);
+  /// The same into `out`, reusing its memory (a planner that plans into one
+  /// Result again and again allocates nothing here).
+  static void in_time(const CubicSpline& joint0, const CubicSpline& joint1, Motion& out);
 
   /// No motion (nothing was planned).
   bool empty() const { return law.t.size() < 2; }

@@ -66,9 +66,15 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PaperWorksp
   validate(options);
   // Before any work: a history too large for memory is an error, not a bad_alloc.
   if (problem.profile) validate_fit_size(options.speed_fit, problem.knots.size());
+  // The last plan's motion, problem and knot times lend their memory to this
+  // one: a Planner that plans into one Result again and again reuses it.
+  Motion motion = std::move(result.motion);
+  Problem kept_problem = std::move(result.problem);
+  std::vector<double> knot_times = std::move(result.knot_times);
   result = Result{};
   result.method = Method::paper;
-  result.problem = problem;
+  kept_problem = problem;
+  result.problem = std::move(kept_problem);
   PaperDetails d;
   d.options = options;
   d.initial_tf = options.tf.value_or(kAutoInitialTf);
@@ -152,11 +158,13 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PaperWorksp
                      num(d.final.duration()) + " s, more than " + num(kMaxTf) +
                      " s (are some profile speeds far below the others?)");
   const auto& times = d.final.knot_times();
-  result.knot_times.resize(times.size());
-  for (std::size_t i = 0; i < times.size(); ++i) result.knot_times[i] = times[i] - times.front();
+  knot_times.resize(times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) knot_times[i] = times[i] - times.front();
+  result.knot_times = std::move(knot_times);
   result.duration = d.final.duration();
   result.maxima = {d.final_peaks.max_velocity, d.final_peaks.max_acceleration, {}, {}};
-  result.motion = Motion::in_time({d.final.joint(0), d.final.joint(1)});
+  Motion::in_time(d.final.joint(0), d.final.joint(1), motion);
+  result.motion = std::move(motion);
   result.details = std::move(d);
   finish_limit_checks(result, kLimitCheckTolerance);
 }
