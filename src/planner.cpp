@@ -8,6 +8,7 @@
 #include "stop.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -73,6 +74,24 @@ void plan_branch(const Problem& problem, const MethodOptions& options, const Met
 
 // A path with stop corners: each part between them planned from rest to rest as
 // a problem of its own, then the parts joined. False when there is no corner.
+// The fewest base stages of a part between stop corners: a short part keeps a
+// grid fine enough for its own rise and fall of speed.
+constexpr int kMinPartStages = 25;
+
+// A part's options: optimal.min_stages sets the stage length of the whole path
+// (its length / min_stages), so each part gets its share of the stages by length;
+// every part with the whole's count would plan the path on a grid as many times
+// finer as it has parts, for no accuracy the checks ask for.
+MethodOptions part_options(const MethodOptions& options, const Problem& part,
+                           const Problem& whole) {
+  MethodOptions out = options;
+  const double share = part.geometry->length() / whole.geometry->length();
+  out.optimal.min_stages =
+      std::clamp(static_cast<int>(std::ceil(share * options.optimal.min_stages)),
+                 std::min(kMinPartStages, options.optimal.min_stages), options.optimal.min_stages);
+  return out;
+}
+
 bool plan_stop_corners(const Problem& p, const MethodOptions& options, const MethodEntry& entry,
                        MethodWorkspace* ws, Result& result) {
   std::vector<Problem> pieces = detail::split_at_stop_corners(p);
@@ -80,7 +99,7 @@ bool plan_stop_corners(const Problem& p, const MethodOptions& options, const Met
   std::vector<detail::JoinPart> parts;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     Result part;
-    plan_branch(pieces[k], options, entry, ws, part);
+    plan_branch(pieces[k], part_options(options, pieces[k], p), entry, ws, part);
     if (!part.has_motion()) {
       result = std::move(part);
       result.status.message = "part " + std::to_string(k + 1) + " of " +
@@ -91,6 +110,7 @@ bool plan_stop_corners(const Problem& p, const MethodOptions& options, const Met
     parts.push_back({std::move(part), 0.0});
   }
   detail::join_parts(std::move(parts), p, false, result);
+  result.options = options;  // the whole's, not a part's share of the stages
   return true;
 }
 
