@@ -40,6 +40,13 @@ inline bool pure(const Row& row, double d) {
   return std::abs(row.a) <= kPureRow * std::abs(row.b) * d;
 }
 
+// 1 / a for a row's u coefficient a != 0, but huge where 1 / a overflows (a
+// subnormal a): there inf would turn a zero b into NaN.
+inline double reciprocal(double a) {
+  const double inv = 1.0 / a;
+  return std::isfinite(inv) ? inv : std::copysign(std::numeric_limits<double>::max(), a);
+}
+
 // The x in [0, x_cap] for which some u satisfies the first `count` rows: exact,
 // by eliminating u (Fourier-Motzkin). Each row with a != 0 confines u to
 // [pl + q x, pu + q x]; a u exists iff every lower line lies below every upper
@@ -48,7 +55,7 @@ inline bool pure(const Row& row, double d) {
 inline Interval project(const Rows& rows, int count, double x_cap, double d) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double lo = 0.0, hi = x_cap;
-  std::array<double, kMaxRows> pl{}, pu{}, q{};
+  std::array<double, kMaxRows> pl, pu, q;  // only the first `lines` are read
   std::size_t lines = 0;
   for (int r = 0; r < count; ++r) {
     const Row& row = rows[static_cast<std::size_t>(r)];
@@ -64,30 +71,42 @@ inline Interval project(const Rows& rows, int count, double x_cap, double d) {
       }
       continue;
     }
-    q[lines] = -row.b / row.a;
-    pl[lines] = (row.a > 0.0 ? row.lo : row.hi) / row.a;
-    pu[lines] = (row.a > 0.0 ? row.hi : row.lo) / row.a;
+    // One division a row, independent of the next stage's set (the target row's
+    // bounds), so that it stays off the chain from one stage to the next.
+    const double inv = reciprocal(row.a);
+    q[lines] = -row.b * inv;
+    pl[lines] = (row.a > 0.0 ? row.lo : row.hi) * inv;
+    pu[lines] = (row.a > 0.0 ? row.hi : row.lo) * inv;
     ++lines;
   }
   // The tightest bounds kept as fractions num / den (den > 0), divided once at
-  // the end: this loop is the planner's hot spot.
+  // the end: this loop is the planner's hot spot. Each pair of rows r < k gives
+  // two conditions with one slope s = q_r - q_k: pl_r + q_r x <= pu_k + q_k x
+  // (s x <= pu_k - pl_r) and pl_k + q_k x <= pu_r + q_r x (-s x <= pu_r - pl_k).
   double hi_num = hi, hi_den = 1.0, lo_num = lo, lo_den = 1.0;
+  const auto upper = [&](double num, double den) {  // x <= num / den, den > 0
+    if (num * hi_den < hi_num * den) {
+      hi_num = num;
+      hi_den = den;
+    }
+  };
+  const auto lower = [&](double num, double den) {  // x >= num / den, den > 0
+    if (num * lo_den > lo_num * den) {
+      lo_num = num;
+      lo_den = den;
+    }
+  };
   for (std::size_t r = 0; r < lines; ++r) {
-    for (std::size_t k = 0; k < lines; ++k) {
-      if (r == k) continue;
-      // pl_r + q_r x <= pu_k + q_k x
-      const double slope = q[r] - q[k], gap = pu[k] - pl[r];
+    for (std::size_t k = r + 1; k < lines; ++k) {
+      const double slope = q[r] - q[k];
+      const double gap_rk = pu[k] - pl[r], gap_kr = pu[r] - pl[k];
       if (slope > 0.0) {
-        if (gap * hi_den < hi_num * slope) {
-          hi_num = gap;
-          hi_den = slope;
-        }
+        upper(gap_rk, slope);
+        lower(-gap_kr, slope);
       } else if (slope < 0.0) {
-        if (gap * lo_den < lo_num * slope) {
-          lo_num = -gap;
-          lo_den = -slope;
-        }
-      } else if (gap < 0.0) {
+        upper(gap_kr, -slope);
+        lower(-gap_rk, -slope);
+      } else if (gap_rk < 0.0 || gap_kr < 0.0) {
         return {kInf, -kInf};
       }
     }
@@ -106,7 +125,8 @@ inline double max_u(const Rows& rows, int count, double x, double d) {
   for (int r = 0; r < count; ++r) {
     const Row& row = rows[static_cast<std::size_t>(r)];
     if (pure(row, d)) continue;
-    u = std::min(u, ((row.a > 0.0 ? row.hi : row.lo) - row.b * x) / row.a);
+    // Times the reciprocal: the division does not wait for x (the last stage's end).
+    u = std::min(u, ((row.a > 0.0 ? row.hi : row.lo) - row.b * x) * reciprocal(row.a));
   }
   return u;
 }
