@@ -117,6 +117,7 @@ add_library(twolink
   src/result.cpp
   src/planner.cpp
   src/stop.cpp
+  src/program/blend_moves.cpp
   src/program/join.cpp
   src/program/joined_report.cpp
   src/program/stop_corners.cpp

@@ -1,8 +1,9 @@
 // `moves:` of a configuration: a work cycle (program.hpp). Each move has its
 // own `path` (a later move's segments start where the previous move ended, so
 // `start` may be left out), and may set `dwell`, `payload`, `speed_limit` and
-// `speed_profile`; the arm, elbow and limits are the top level's, and so are
-// the tip-speed keys a move does not set.
+// `speed_profile` and `blend` (go on into the next move without stopping); the
+// arm, elbow and limits are the top level's, and so are the tip-speed keys a move
+// does not set.
 #include "config_reader.hpp"
 
 #include <twolink/program.hpp>
@@ -44,10 +45,6 @@ Program read_program(const Reader& r, const YAML::Node& node, const std::string&
     const YAML::Node m = node[k];
     r.require_map(m, item);
     r.only_keys(m, item, {"path", "dwell", "payload", "speed_limit", "speed_profile", "blend"});
-    if (m["blend"])
-      r.fail(m["blend"], item + ".blend",
-             "is not available yet: moves meet at rest (leave out blend, or join the two "
-             "moves' segments into one path)");
     Move move;
     move.problem = top;
     move.problem.geometry.reset();
@@ -60,6 +57,11 @@ Program read_program(const Reader& r, const YAML::Node& node, const std::string&
       throw InputError(item + ": " + e.what());
     }
     if (const auto dwell = m["dwell"]) move.dwell = r.number(dwell, item + ".dwell");
+    if (const auto blend = m["blend"]) {
+      move.blend = r.number(blend, item + ".blend");
+      if (!(move.blend >= 0.0))
+        r.fail(blend, item + ".blend", "must be a distance in m >= 0 (0: the move ends at rest)");
+    }
     if (const auto payload = m["payload"]) {
       move.problem.arm.mb = r.number(payload, item + ".payload");
       if (!(move.problem.arm.mb >= 0.0))

@@ -25,15 +25,19 @@ void bind_program(py::module_& m) {
                         "One move of a Program: its Problem (path, speed_limit, profile; "
                         "problem.arm.mb is the payload [kg]) and the dwell [s] after it.");
   move.def(py::init<>())
-      .def(py::init([](const Problem& problem, double dwell) {
+      .def(py::init([](const Problem& problem, double dwell, double blend) {
              Move mv;
              mv.problem = problem;
              mv.dwell = dwell;
+             mv.blend = blend;
              return mv;
            }),
-           arg("problem"), arg("dwell") = 0.0)
+           arg("problem"), arg("dwell") = 0.0, arg("blend") = 0.0)
       .def_readwrite("problem", &Move::problem, "Problem")
-      .def_readwrite("dwell", &Move::dwell, "[s] at rest after the move");
+      .def_readwrite("dwell", &Move::dwell, "[s] at rest after the move")
+      .def_readwrite("blend", &Move::blend,
+                     "[m] 0: the move ends at rest; R > 0: it goes on into the next move "
+                     "through a fillet within R of the corner (same payload, no dwell)");
   copyable(move);
 
   py::class_<Program> program(m, "Program",

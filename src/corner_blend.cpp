@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace twolink::detail {
 
@@ -124,19 +125,26 @@ std::optional<Fillet> fillet(const Segment& a, const Segment& b, const Vec2& p, 
   return f;
 }
 
-std::string corner_name(std::size_t k, const Vec2& p) {
-  return "the corner at the end of path.segments[" + std::to_string(k) + "] (y=" + num(p[0]) +
-         ", z=" + num(p[1]) + ")";
+std::string corner_name(const CornerNames& names, std::size_t k, const Vec2& p) {
+  const std::string name =
+      names.corner ? names.corner(k)
+                   : "the corner at the end of path.segments[" + std::to_string(k) + "]";
+  return name + " (y=" + num(p[0]) + ", z=" + num(p[1]) + ")";
+}
+
+std::string side_name(const CornerNames& names, std::size_t i) {
+  return names.side ? names.side(i) : "path.segments[" + std::to_string(i) + "]";
 }
 
 // The fillet at the corner between a and b whose farther tangent point is R
 // from the corner: its radius by bisection (the reach grows with it).
-Fillet fit_fillet(const Segment& a, const Segment& b, std::size_t k, double blend) {
+Fillet fit_fillet(const Segment& a, const Segment& b, std::size_t k, double blend,
+                  const CornerNames& names) {
   const Vec2 p = a.to;
   const Vec2 ta = a.tangent(a.length), tb = b.tangent(0.0);
   const double angle = std::atan2(cross(ta, tb), ta.dot(tb));
   if (std::abs(angle) > kPi - kReversalAngle)
-    throw InputError("path.corner: " + corner_name(k, p) +
+    throw InputError(names.key + ": " + corner_name(names, k, p) +
                      " turns back on itself (180 degrees): a blend of R = " + num(blend) +
                      " m cannot round it; stop there instead");
   const double turn = angle > 0.0 ? 1.0 : -1.0;
@@ -161,8 +169,8 @@ Fillet fit_fillet(const Segment& a, const Segment& b, std::size_t k, double blen
     }
   }
   if (!best)
-    throw InputError("path.corner: no circular blend of R = " + num(blend) + " m fits " +
-                     corner_name(k, p) + "; make the blend smaller or stop there");
+    throw InputError(names.key + ": no circular blend of R = " + num(blend) + " m fits " +
+                     corner_name(names, k, p) + "; make the blend smaller or stop there");
   return *best;
 }
 
@@ -200,11 +208,11 @@ Segment arc_of(const Fillet& f, double turn) {
 
 }  // namespace
 
-std::vector<Segment> blend_corners(std::vector<Segment> sides,
-                                   const std::vector<CornerRule>& rules) {
+std::vector<Segment> blend_corners(std::vector<Segment> sides, const std::vector<CornerRule>& rules,
+                                   const CornerNames& names) {
   if (rules.empty()) return sides;
   if (rules.size() + 1 != sides.size())
-    throw InputError("path.corner: " + std::to_string(rules.size()) + " corner rules for " +
+    throw InputError(names.key + ": " + std::to_string(rules.size()) + " corner rules for " +
                      std::to_string(sides.size()) +
                      " segments (one per join: " + std::to_string(sides.size() - 1) + ")");
   std::vector<std::optional<Fillet>> fillets(rules.size());
@@ -212,12 +220,12 @@ std::vector<Segment> blend_corners(std::vector<Segment> sides,
   for (std::size_t k = 0; k < rules.size(); ++k) {
     const double blend = rules[k].blend;
     if (!std::isfinite(blend) || blend < 0.0)
-      throw InputError("path.corner: the blend at " + corner_name(k, sides[k].to) +
+      throw InputError(names.key + ": the blend at " + corner_name(names, k, sides[k].to) +
                        " must be finite and at least 0 m, got R = " + num(blend));
     const Vec2 ta = sides[k].tangent(sides[k].length), tb = sides[k + 1].tangent(0.0);
     const double angle = std::atan2(cross(ta, tb), ta.dot(tb));
     if (blend == 0.0 || std::abs(angle) <= kCornerAngle) continue;  // kept, or no corner
-    fillets[k] = fit_fillet(sides[k], sides[k + 1], k, blend);
+    fillets[k] = fit_fillet(sides[k], sides[k + 1], k, blend, names);
     turns[k] = angle > 0.0 ? 1.0 : -1.0;
   }
   std::vector<Segment> out;
@@ -229,15 +237,34 @@ std::vector<Segment> blend_corners(std::vector<Segment> sides,
     const double cut_end = after ? after->trim_in : 0.0;
     if (cut_start + cut_end > s.length * (1.0 - kMinRemainingRatio)) {
       const std::size_t k = after ? i : i - 1;
-      throw InputError("path.corner: the blend of R = " + num(rules[k].blend) + " m at " +
-                       corner_name(k, sides[k].to) + " needs " + num(cut_start + cut_end) +
-                       " m of path.segments[" + std::to_string(i) + "], which is " + num(s.length) +
+      throw InputError(names.key + ": the blend of R = " + num(rules[k].blend) + " m at " +
+                       corner_name(names, k, sides[k].to) + " needs " + num(cut_start + cut_end) +
+                       " m of " + side_name(names, i) + ", which is " + num(s.length) +
                        " m long: make the blend smaller or the segment longer");
     }
     trim(s, cut_start, before ? before->out : s.from, cut_end, after ? after->in : s.to);
     out.push_back(std::move(s));
     if (after) out.push_back(arc_of(*after, turns[i]));
   }
+  return out;
+}
+
+BlendedJoin blend_join(std::vector<Segment> first, const std::vector<Segment>& second, double blend,
+                       const CornerNames& names) {
+  if (first.empty() || second.empty()) throw InputError(names.key + ": a path has no segments");
+  const std::size_t join = first.size() - 1;
+  for (const Segment* s : {&std::as_const(first).back(), &second.front()})
+    if (!is_line(*s) && s->axes[0] != s->axes[1])
+      throw InputError(names.key + ": " + corner_name(names, join, first.back().to) +
+                       " has an elliptical arc on one side: a blend needs lines or circular arcs "
+                       "there");
+  const Vec2 ta = first.back().tangent(first.back().length), tb = second.front().tangent(0.0);
+  const bool corner = std::abs(std::atan2(cross(ta, tb), ta.dot(tb))) > kCornerAngle;
+  std::vector<CornerRule> rules(first.size() + second.size() - 1);
+  rules[join].blend = blend;
+  first.insert(first.end(), second.begin(), second.end());
+  BlendedJoin out{blend_corners(std::move(first), rules, names), std::nullopt};
+  if (corner && blend > 0.0) out.fillet = join + 1;  // inserted after the first's last side
   return out;
 }
 

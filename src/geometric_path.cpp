@@ -231,10 +231,15 @@ GeometricPath GeometricPath::from_segments(const Vec2& start, const std::vector<
         segment_from_spec("path.segments[" + std::to_string(i) + "]", current, specs[i]));
     current = sides.back().to;
   }
+  return from_pieces(detail::blend_corners(std::move(sides), corners));
+}
+
+GeometricPath GeometricPath::from_pieces(std::vector<Segment> segments) {
+  if (segments.empty()) throw InputError("path: needs at least one segment");
   GeometricPath path;
-  path.knots_.push_back(start);
+  path.knots_.push_back(segments.front().from);
   path.knot_sigma_.push_back(0.0);
-  for (Segment& s : detail::blend_corners(std::move(sides), corners)) {
+  for (Segment& s : segments) {
     // Lines have their ends as knots, arcs one more per 90 degrees.
     const int pieces =
         s.kind == Segment::Kind::line

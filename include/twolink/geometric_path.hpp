@@ -75,6 +75,10 @@ class GeometricPath {
   /// at a corner that turns back on itself, or larger than its segments allow.
   static GeometricPath from_segments(const Vec2& start, const std::vector<SegmentSpec>& specs,
                                      const std::vector<CornerRule>& corners = {});
+  /// The path of segments already joined end to end (each starting where the
+  /// previous one ends, corners already blended), e.g. two paths' segments joined
+  /// by blend_join. Its initial knots: as from_segments.
+  static GeometricPath from_pieces(std::vector<Segment> segments);
   /// The path of `path.arcs`; its initial knots are exactly knots_from_arcs(arcs).
   static GeometricPath from_arcs(const std::vector<EllipticalArc>& arcs);
 

@@ -58,3 +58,28 @@ def test_a_move_that_does_not_start_where_the_last_ended_is_named():
     program = twolink.Program([config.program.moves[0], second])
     with pytest.raises(twolink.InputError, match=r"moves\[1\]\.path starts at"):
         twolink.plan(program, config.method)
+
+
+BLENDED = ARM + """
+moves:
+  - path: {start: [0.30, -0.20], segments: [{line: {to: [0.30, 0.05]}}]}
+    blend: 0.005
+  - path: {segments: [{line: {to: [0.10, 0.15]}}]}
+"""
+
+
+def test_a_blend_goes_on_into_the_next_move():
+    config = twolink.parse_config(BLENDED)
+    assert config.program.moves[0].blend == 0.005
+    result = twolink.plan(config)
+    assert result.status.ok
+    first, second = result.moves
+    assert first.t_end == second.t_start
+    assert first.dwell == 0.0
+    assert result.tip_speed(first.t_end) > 0.05
+    corner = np.array([0.30, 0.05])
+    assert np.linalg.norm(np.asarray(result.tip(first.t_end)) - corner) <= 0.005
+    # The same from Move objects with the blend given.
+    moves = [twolink.Move(m.problem, m.dwell, m.blend) for m in config.program.moves]
+    again = twolink.plan(twolink.Program(moves), config.method)
+    assert again.duration == pytest.approx(result.duration, rel=1e-12)

@@ -171,7 +171,8 @@ class PointBound:
 class Move:
     problem: Problem   # problem.arm.mb is the move's payload [kg]
     dwell: float       # [s] at rest after the move
-    def __init__(self, problem: Problem = ..., dwell: float = 0.0) -> None: ...
+    blend: float       # [m] 0: ends at rest; R > 0: goes on into the next move (a fillet)
+    def __init__(self, problem: Problem = ..., dwell: float = 0.0, blend: float = 0.0) -> None: ...
     def copy(self) -> Move: ...
 
 class Program:

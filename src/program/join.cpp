@@ -207,16 +207,21 @@ void join_parts(std::vector<JoinPart> parts, Problem whole, bool as_moves, Resul
   if (as_moves)
     for (std::size_t k = 0; k < parts.size(); ++k) {
       const Result& r = parts[k].result;
-      MoveRecord m;
-      m.index = k;
-      m.t_start = t_start[k];
-      m.t_end = t_start[k] + r.duration;
-      m.dwell = parts[k].dwell;
-      m.arm = r.problem.arm;
-      m.payload_range = r.problem.payload_range;
-      m.binding_limit = binding_limit(r);
-      m.max_path_deviation = r.max_path_deviation;
-      out.moves.push_back(std::move(m));
+      std::vector<MoveSpan> spans = parts[k].moves;
+      if (spans.empty()) spans.push_back({0.0, r.duration, binding_limit(r), r.max_path_deviation});
+      for (std::size_t i = 0; i < spans.size(); ++i) {
+        MoveRecord m;
+        m.index = out.moves.size();
+        m.t_start = t_start[k] + spans[i].t_start;
+        m.t_end = t_start[k] + spans[i].t_end;
+        // Blended moves go on into the next: only the last of a part rests.
+        m.dwell = i + 1 == spans.size() ? parts[k].dwell : 0.0;
+        m.arm = r.problem.arm;
+        m.payload_range = r.problem.payload_range;
+        m.binding_limit = spans[i].binding_limit;
+        m.max_path_deviation = spans[i].max_path_deviation;
+        out.moves.push_back(std::move(m));
+      }
     }
   finish_joined(parts, tolerance, out);
   check_position_limits(out);

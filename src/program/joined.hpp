@@ -11,6 +11,7 @@
 #include <twolink/problem.hpp>
 #include <twolink/result.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,9 +23,19 @@ struct JoinedDetails {
   std::vector<double> t_start;  // [s] each part's start on the joined timeline
 };
 
+/// One move of a part that holds several (moves joined by blends), on the part's clock.
+struct MoveSpan {
+  double t_start = 0.0;  // [s]
+  double t_end = 0.0;    // [s]
+  std::string binding_limit;
+  std::optional<double> max_path_deviation;  // [m]
+};
+
 struct JoinPart {
   Result result;       // planned from rest to rest, with a motion
   double dwell = 0.0;  // [s] at rest after it
+  /// As moves of a program: empty, the part is one move; else its moves, in order.
+  std::vector<MoveSpan> moves{};
 };
 
 /// Two parts meet where the first's last joint angles and the next's first ones

@@ -3,9 +3,11 @@
 
 #include "check.hpp"
 #include "position_limits.hpp"
+#include "program/blend_moves.hpp"
 #include "program/joined.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace twolink {
@@ -40,25 +42,50 @@ bool same_limits(const JointLimits& a, const JointLimits& b) {
          same_opt(a.torque, b.torque) && same_opt(a.jerk, b.jerk) && position;
 }
 
-// Plans every move on one elbow branch and joins them.
+std::string payload_text(const Problem& p) {
+  if (p.payload_range)
+    return "[" + num(p.payload_range->lightest) + ", " + num(p.payload_range->heaviest) + "] kg";
+  return num(p.arm.mb) + " kg";
+}
+
+bool same_payload(const Problem& a, const Problem& b) {
+  if (a.payload_range.has_value() != b.payload_range.has_value()) return false;
+  if (a.payload_range && (a.payload_range->lightest != b.payload_range->lightest ||
+                          a.payload_range->heaviest != b.payload_range->heaviest))
+    return false;
+  return a.arm.mb == b.arm.mb;
+}
+
+// Plans every move on one elbow branch and joins them; the moves of a chain of
+// blends are planned as one path and split again.
 Result plan_moves(const Program& program, const MethodOptions& options, Elbow elbow) {
   std::vector<detail::JoinPart> parts;
-  for (std::size_t k = 0; k < program.moves.size(); ++k) {
-    Problem p = program.moves[k].problem;
+  for (std::size_t k = 0; k < program.moves.size();) {
+    std::size_t last = k;
+    while (program.moves[last].blend > 0.0) ++last;  // validate: never the last move
+    std::optional<detail::BlendedMoves> blended;
+    if (last > k) blended = detail::blended_moves(program, k, last);
+    Problem p = blended ? blended->problem : program.moves[k].problem;
     p.elbow = elbow;
+    const std::string item = last > k ? move_item(k) + " to " + move_item(last) : move_item(k);
     Result r;
     try {
       r = plan(p, options);
     } catch (const detail::PositionLimitError& e) {
-      throw detail::PositionLimitError(move_item(k) + ": " + e.what());
+      throw detail::PositionLimitError(item + ": " + e.what());
     } catch (const InputError& e) {
-      throw InputError(move_item(k) + ": " + e.what());
+      throw InputError(item + ": " + e.what());
     }
     if (!r.has_motion()) {
-      r.status.message = "move " + std::to_string(k) + ": " + r.status.message;
+      r.status.message = (last > k ? "moves " + std::to_string(k) + " to " + std::to_string(last)
+                                   : "move " + std::to_string(k)) +
+                         ": " + r.status.message;
       return r;
     }
-    parts.push_back({std::move(r), program.moves[k].dwell});
+    std::vector<detail::MoveSpan> spans;
+    if (blended) spans = detail::split_blended(*blended, r);
+    parts.push_back({std::move(r), program.moves[last].dwell, std::move(spans)});
+    k = last + 1;
   }
   Problem whole = program.moves.front().problem;
   whole.elbow = elbow;
@@ -80,6 +107,22 @@ void validate(const Program& program) {
       throw InputError(item + ".dwell must be a finite number of seconds >= 0, got " +
                        num(m.dwell));
     if (m.problem.knots.empty()) throw InputError(item + ".path has no points");
+    if (!std::isfinite(m.blend) || m.blend < 0.0)
+      throw InputError(item + ".blend must be a finite distance in m >= 0, got " + num(m.blend));
+    if (m.blend > 0.0) {
+      if (k + 1 == program.moves.size())
+        throw InputError(item + ".blend: the last move has no next move to blend into");
+      if (m.dwell > 0.0)
+        throw InputError(item + ": blend and dwell exclude each other (dwell " + num(m.dwell) +
+                         " s): a blended move goes on into the next without stopping");
+      const Problem& next = program.moves[k + 1].problem;
+      if (!same_payload(m.problem, next))
+        throw InputError(item + ".blend: " + item + " carries a payload of " +
+                         payload_text(m.problem) + " and " + move_item(k + 1) + " one of " +
+                         payload_text(next) +
+                         ": the tip does not stop between blended moves, so the payload cannot "
+                         "change there (give both the same payload, or leave out the blend)");
+    }
     if (!same_arm_but_payload(m.problem.arm, first.arm))
       throw InputError(item + ": the arm differs from the first move's beyond its payload (mb)");
     if (m.problem.elbow != first.elbow)
