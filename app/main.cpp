@@ -117,13 +117,15 @@ int run_plan(const PlanCommand& cmd) {
   };
   if (cmd.json) {  // the summary alone, for sweeps and scripts
     const io::SelectedPoints points = io::select_points(result, ros.bound);
-    std::fputs(io::summary_json(result, samples, config.output.rate, &points, ros.joints).c_str(),
+    std::fputs(io::summary_json(result, samples, config.output.rate, &points, ros.joints,
+                                &config.path_notes)
+                   .c_str(),
                stdout);
     if (!cmd.output.empty())
       io::write_directory_atomically(
           cmd.output,
           [&](const std::filesystem::path& dir) {
-            io::write_plan_files(dir, result, samples, config.output.rate, ros);
+            io::write_plan_files(dir, result, samples, config.output.rate, ros, &config.path_notes);
             io::write_ros_files(dir, result, ros, cmd.ros, cmd.ros_goal);
             io::keep_figure_style(cmd.output, dir);
           },
@@ -140,7 +142,7 @@ int run_plan(const PlanCommand& cmd) {
       cmd.output,
       [&](const std::filesystem::path& dir) {
         const io::WrittenPlan plan_files =
-            io::write_plan_files(dir, result, samples, config.output.rate, ros);
+            io::write_plan_files(dir, result, samples, config.output.rate, ros, &config.path_notes);
         written = plan_files.files;
         points = plan_files.points;
         io::write_ros_files(dir, result, ros, cmd.ros, cmd.ros_goal);

@@ -1,6 +1,7 @@
 #include <twolink/io/plan_writer.hpp>
 
 #include <twolink/io/atomic_dir.hpp>
+#include <twolink/io/config.hpp>
 #include <twolink/io/figure_data.hpp>
 #include <twolink/io/joint_trajectory.hpp>
 #include <twolink/io/plan_folder.hpp>
@@ -90,13 +91,15 @@ json moves_json(const Result& r) {
 }  // namespace
 
 std::string summary_json(const Result& r, const std::vector<Sample>& samples, double rate,
-                         const SelectedPoints* ros, const JointConventions& joints) {
-  return summary_json(r, method_entry(r.method).report(r, rate), samples, rate, ros, joints);
+                         const SelectedPoints* ros, const JointConventions& joints,
+                         const PathNotes* path_notes) {
+  return summary_json(r, method_entry(r.method).report(r, rate), samples, rate, ros, joints,
+                      path_notes);
 }
 
 std::string summary_json(const Result& r, const MethodReport& report,
                          const std::vector<Sample>& samples, double rate, const SelectedPoints* ros,
-                         const JointConventions& joints) {
+                         const JointConventions& joints, const PathNotes* path_notes) {
   const Problem& in = r.problem;
   const MethodEntry& entry = method_entry(r.method);
   json s;
@@ -142,6 +145,9 @@ std::string summary_json(const Result& r, const MethodReport& report,
   s["output"] = {{"rate", rate}, {"samples", samples.size()}};
   add_ros(s, ros ? *ros : select_points(r, {}), joints);
   if (!r.moves.empty()) s["moves"] = moves_json(r);
+  if (path_notes && !path_notes->source.empty())
+    s["path"] = {{"file", path_notes->source},
+                 {"repeated_points_dropped", path_notes->repeated_points_dropped}};
   return s.dump(2) + "\n";
 }
 
@@ -237,11 +243,12 @@ std::vector<std::string> plan_file_names(const MethodReport& report) {
 }
 
 WrittenPlan write_plan_files(const std::filesystem::path& dir, const Result& r,
-                             const std::vector<Sample>& samples, double rate,
-                             const RosOutput& ros) {
+                             const std::vector<Sample>& samples, double rate, const RosOutput& ros,
+                             const PathNotes* path_notes) {
   const MethodReport report = method_entry(r.method).report(r, rate);
   SelectedPoints points = select_points(r, ros.bound);
-  const std::string summary = summary_json(r, report, samples, rate, &points, ros.joints);
+  const std::string summary =
+      summary_json(r, report, samples, rate, &points, ros.joints, path_notes);
   write_text(dir / pf::kSummary.name, summary);
   write_text(dir / pf::kTrajectory.name, trajectory_csv(samples, !r.moves.empty()));
   write_text(dir / pf::kKnots.name, knots_csv(r));

@@ -441,6 +441,18 @@ TEST_F(WorkPathsCli, TheReportCountsTheRepeatedPoints) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("path: 1 repeated points dropped from"));
   EXPECT_EQ(r.err, "");
+  // summary.json counts them too, and --json prints the same summary.
+  const auto summary = test::cli::read_json(out() / "summary.json");
+  EXPECT_EQ(summary["path"]["repeated_points_dropped"].get<int>(), 1);
+  EXPECT_THAT(summary["path"]["file"].get<std::string>(), HasSubstr("cad.csv"));
+  const auto js = run({"plan", "config.yaml", "--json"});
+  ASSERT_EQ(js.code, 0) << js.err;
+  EXPECT_THAT(js.out, HasSubstr("\"repeated_points_dropped\": 1"));
+  // A path without a points file has no such entry.
+  config("method: optimal\n" + kArm + "path: {polyline: [[0.3, -0.1], [0.3, 0.1]]}\n");
+  ASSERT_EQ(run({"plan", "config.yaml", "-o", "out3"}).code, 0);
+  EXPECT_FALSE(
+      test::cli::read_json(out().parent_path() / "out3" / "summary.json").contains("path"));
 }
 
 }  // namespace

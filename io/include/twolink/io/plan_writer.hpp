@@ -13,15 +13,21 @@
 
 namespace twolink::io {
 
+struct PathNotes;  // config.hpp
+
 /// The summary of a result as JSON text (the content of summary.json).
 /// `ros` are the points of waypoints.csv (summary `ros: {points, points_added}` and the
 /// joint conventions); nullptr: the points without a bound, in the model's frame.
+/// `path_notes`: what reading the configuration's points file noticed (summary
+/// `path: {file, repeated_points_dropped}`, only where a points file was read).
 std::string summary_json(const Result& result, const std::vector<Sample>& samples, double rate,
-                         const SelectedPoints* ros = nullptr, const JointConventions& joints = {});
+                         const SelectedPoints* ros = nullptr, const JointConventions& joints = {},
+                         const PathNotes* path_notes = nullptr);
 /// The same with the method's report made already.
 std::string summary_json(const Result& result, const MethodReport& report,
                          const std::vector<Sample>& samples, double rate,
-                         const SelectedPoints* ros = nullptr, const JointConventions& joints = {});
+                         const SelectedPoints* ros = nullptr, const JointConventions& joints = {},
+                         const PathNotes* path_notes = nullptr);
 
 /// A report table as CSV text: its header, then each row's numbers in the
 /// shortest form that reads back exactly.
@@ -45,7 +51,7 @@ struct WrittenPlan {
 /// waypoints.csv holds the points `ros` asks for, in the arm's frame.
 WrittenPlan write_plan_files(const std::filesystem::path& dir, const Result& result,
                              const std::vector<Sample>& samples, double rate,
-                             const RosOutput& ros = {});
+                             const RosOutput& ros = {}, const PathNotes* path_notes = nullptr);
 
 /// The ROS files of `plan --ros` / `--ros-goal`, of the same points as waypoints.csv.
 void write_ros_files(const std::filesystem::path& dir, const Result& result, const RosOutput& ros,
