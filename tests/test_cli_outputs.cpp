@@ -226,21 +226,30 @@ TEST_F(Cli, WorkCycleWritesOnePlanWithItsMoves) {
       fs::path(TWOLINK_SOURCE_DIR) / "examples" / "work-cycle" / "pick-place.yaml";
   const Result r = plan(example, {"--ros", "--plot"});
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* line : {"\nmove 0: t 0.0000 to ", "\nmove 1: ", "\nmove 2: "})
+  for (const char* line : {"\nmove 0: t 0.0000 to ", "\nmove 1: ", "\nmove 2: ", "\nmove 3: "})
     EXPECT_TRUE(contains(r.out, line)) << line << "\n" << r.out;
   const json s = read_json(out() / "summary.json");
-  ASSERT_EQ(s["moves"].size(), 3u);
+  ASSERT_EQ(s["moves"].size(), 4u);
   EXPECT_EQ(s["moves"][0]["dwell"].get<double>(), 0.15);
   EXPECT_EQ(s["moves"][1]["payload"].get<double>(), 1.2);
-  EXPECT_DOUBLE_EQ(s["final"]["tf"].get<double>(), s["moves"][2]["t_end"].get<double>());
+  // The retreat blends into the return: one shared instant, no dwell, both moving.
+  EXPECT_EQ(s["moves"][2]["t_end"].get<double>(), s["moves"][3]["t_start"].get<double>());
+  EXPECT_EQ(s["moves"][2]["dwell"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(s["final"]["tf"].get<double>(), s["moves"][3]["t_end"].get<double>());
   const Csv trajectory = read_csv(out() / "trajectory.csv");
   EXPECT_EQ(trajectory.header, kTrajectoryHeader + ",move");
   EXPECT_EQ(trajectory.text(0, "move"), "0");
-  EXPECT_EQ(trajectory.text(trajectory.rows.size() - 1, "move"), "2");
+  EXPECT_EQ(trajectory.text(trajectory.rows.size() - 1, "move"), "3");
+  const double blend_at = s["moves"][3]["t_start"].get<double>();
+  double least = 1.0;  // [m/s] the tip speed near the shared instant
+  for (std::size_t i = 0; i < trajectory.rows.size(); ++i)
+    if (std::abs(trajectory.number(i, "t") - blend_at) < 0.02)
+      least = std::min(least, trajectory.number(i, "speed"));
+  EXPECT_GT(least, 0.1);  // the tip never stops between the two
   EXPECT_TRUE(fs::exists(out() / "joint_trajectory.yaml"));
   // The figures mark the moves: a label per move, a shaded rest per dwell.
   const std::string speed = read_text(out() / "figures" / "tip_speed.gp");
-  EXPECT_TRUE(contains(speed, "\"move 2\"")) << speed;
+  EXPECT_TRUE(contains(speed, "\"move 3\"")) << speed;
   EXPECT_TRUE(contains(speed, "set object 101 rect")) << speed;
   // `twolink check` re-plays one arm: a program (a payload per move) is refused.
   const Result check = run({"check", out().string()});
