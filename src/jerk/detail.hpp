@@ -49,6 +49,7 @@ struct Problem {
   const JointLimits& limits;
   Vec2 jerk;
   const std::function<double(double)>* profile;  // may be null
+  EndConditions ends{};                          // at rest at both by default
 };
 
 Node make_node(const Problem& problem, std::size_t piece, double s);

@@ -81,8 +81,8 @@ void jerk_free_bound(const Problem& problem, const Grid& grid, JerkFreeBound& b)
   std::vector<double>& x = b.sdot;  // sdot^2 first, in place
   x.resize(n + 1);
   for (std::size_t k = 0; k <= n; ++k) x[k] = grid.nodes[k].cap * grid.nodes[k].cap;
-  x[0] = 0.0;
-  x[n] = 0.0;
+  x[0] = problem.ends.sdot[0] * problem.ends.sdot[0];
+  x[n] = problem.ends.sdot[1] * problem.ends.sdot[1];
   for (std::size_t k = 0; k < n; ++k) {
     const auto [lo, hi] = sddot_range(problem, grid.nodes[k], x[k]);
     const double u = lo <= hi ? std::max(hi, 0.0) : 0.0;

@@ -4,9 +4,10 @@
 // per node i sdot_i, sddot_i; per stage k its duration h_k and jerk v_k, laid out
 // [sdot_0, sddot_0, h_0, v_0, sdot_1, ...,  sdot_n, sddot_n]. Constraints per
 // stage: the exact end state of constant jerk (3 equalities), the one-sided joint
-// jerks at both ends (phi_sss of the stage's spline piece); per inner node: the
-// joint accelerations and torques. Velocity limits and the profile bound sdot
-// directly. Objective: sum h_k.
+// jerks at both ends (phi_sss of the stage's spline piece); per inner node (and
+// per moving end): the joint accelerations and torques. Velocity limits and the
+// profile bound sdot directly; an end at rest fixes sdot = sddot = 0 there, a
+// moving end its speed (and its acceleration, where stated). Objective: sum h_k.
 #include "jerk/detail.hpp"
 #include "stop.hpp"
 
@@ -41,7 +42,9 @@ class Transcription : public Ipopt::TNLP {
                 const Iterate& start, double time_scale, const Multipliers* warm,
                 std::chrono::steady_clock::time_point deadline)
       : deadline_(deadline), grid_(grid), tight_(tightening), start_(start), warm_(warm),
-        n_(grid.stages()), torque_(problem.limits.torque.has_value()),
+        n_(grid.stages()), ends_(problem.ends), first_(problem.ends.moving(0) ? 0 : 1),
+        last_(problem.ends.moving(1) ? grid.stages() : grid.stages() - 1),
+        torque_(problem.limits.torque.has_value()),
         length_(grid.nodes.back().s - grid.nodes.front().s), time_(time_scale),
         path_(grid, length_, time_) {
     const double T = time_;
@@ -62,22 +65,29 @@ class Transcription : public Ipopt::TNLP {
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
                     IndexStyleEnum& style) override {
     n = static_cast<Index>(4 * n_ + 2);
-    m = static_cast<Index>(kStageRows * n_ + node_rows() * (n_ - 1));
+    m = static_cast<Index>(kStageRows * n_ + node_rows() * row_nodes());
     nnz_jac = static_cast<Index>(kStageJacobian * n_) +
-              static_cast<Index>(2 * node_rows()) * static_cast<Index>(n_ - 1);
+              static_cast<Index>(2 * node_rows()) * static_cast<Index>(row_nodes());
     nnz_h = static_cast<Index>(kBlockHessian * n_ + 2);
     style = C_STYLE;
     return true;
   }
 
   bool get_bounds_info(Index, Number* xl, Number* xu, Index, Number* gl, Number* gu) override {
-    const double speed = time_ / length_;
+    const double speed = time_ / length_, acceleration = time_ * time_ / length_;
     for (std::size_t i = 0; i <= n_; ++i) {
       const bool end = i == 0 || i == n_;
       xl[idx(i, 0)] = 0.0;
       xu[idx(i, 0)] = end ? 0.0 : grid_.nodes[i].cap * tight_.cap[i] * speed;
       xl[idx(i, 1)] = end ? 0.0 : -kNoBound;
       xu[idx(i, 1)] = end ? 0.0 : kNoBound;
+      const std::size_t e = i == 0 ? 0 : 1;
+      if (end && ends_.moving(e)) {
+        xl[idx(i, 0)] = xu[idx(i, 0)] = ends_.sdot[e] * speed;
+        const auto& a = ends_.sddot[e];
+        xl[idx(i, 1)] = a ? *a * acceleration : -kNoBound;
+        xu[idx(i, 1)] = a ? *a * acceleration : kNoBound;
+      }
       if (i == n_) break;
       xl[idx(i, 2)] = 0.0;
       xu[idx(i, 2)] = kNoBound;
@@ -94,7 +104,7 @@ class Transcription : public Ipopt::TNLP {
         u[3 + j] = u[5 + j] = jl;
       }
     }
-    for (std::size_t i = 1; i < n_; ++i) {
+    for (std::size_t i = first_; i <= last_; ++i) {
       Number* l = gl + node_row(i);
       Number* u = gu + node_row(i);
       for (int j = 0; j < 2; ++j) {
@@ -161,7 +171,7 @@ class Transcription : public Ipopt::TNLP {
                    path_.d3[k][j] * sd1 * sd1 * sd1;
       }
     }
-    for (std::size_t i = 1; i < n_; ++i) {
+    for (std::size_t i = first_; i <= last_; ++i) {
       const double sd = x[idx(i, 0)], u = x[idx(i, 1)];
       Number* r = g + node_row(i);
       for (int j = 0; j < 2; ++j) {
@@ -213,7 +223,7 @@ class Transcription : public Ipopt::TNLP {
         put(r + 5 + j, iu1, 3.0 * e2 * sd1);
       }
     }
-    for (std::size_t i = 1; i < n_; ++i) {
+    for (std::size_t i = first_; i <= last_; ++i) {
       const Index r = node_row(i), isd = idx(i, 0), iu = idx(i, 1);
       const double sd = at(isd);
       for (int j = 0; j < 2; ++j) {
@@ -263,7 +273,7 @@ class Transcription : public Ipopt::TNLP {
         val[entry(k + 1, 1)] += l[5 + j] * 3.0 * path_.d2[k + 1][j];
       }
     }
-    for (std::size_t i = 1; i < n_; ++i) {
+    for (std::size_t i = first_; i <= last_; ++i) {
       const Number* l = lambda + node_row(i);
       for (int j = 0; j < 2; ++j) {
         val[entry(i, 0)] += l[j] * 2.0 * path_.d2[i][j];
@@ -305,8 +315,9 @@ class Transcription : public Ipopt::TNLP {
 
  private:
   Index node_row(std::size_t i) const {
-    return static_cast<Index>(kStageRows * n_ + node_rows() * (i - 1));
+    return static_cast<Index>(kStageRows * n_ + node_rows() * (i - first_));
   }
+  std::size_t row_nodes() const { return last_ + 1 - first_; }  // nodes with rows
 
   const std::chrono::steady_clock::time_point deadline_;
   const Grid& grid_;
@@ -314,6 +325,8 @@ class Transcription : public Ipopt::TNLP {
   const Iterate& start_;
   const Multipliers* warm_;
   std::size_t n_;
+  EndConditions ends_;
+  std::size_t first_, last_;  // the first and last node with acceleration and torque rows
   bool torque_;
   double length_, time_;
   ScaledPath path_;

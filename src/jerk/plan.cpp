@@ -84,6 +84,15 @@ void validate_problem(const Problem& p) {
       throw InputError("limits.jerk[" + std::to_string(j) + "] (joint " + std::to_string(j + 1) +
                        ") must be positive and finite, got " + num(J) + " rad/s^3");
   }
+  for (std::size_t e = 0; e < 2; ++e) {
+    const char* key = e == 0 ? "path.start_speed" : "path.end_speed";
+    if (!std::isfinite(p.ends.sdot[e]) || p.ends.sdot[e] < 0.0)
+      throw InputError(std::string(key) + " must be finite and at least 0, got " +
+                       num(p.ends.sdot[e]));
+    if (p.ends.sddot[e] && (!std::isfinite(*p.ends.sddot[e]) || !p.ends.moving(e)))
+      throw InputError(std::string(e == 0 ? "path.start_acceleration" : "path.end_acceleration") +
+                       " needs a moving end and a finite value, got " + num(*p.ends.sddot[e]));
+  }
   const auto& x = p.path[0].x();
   if (x.size() < 2 || p.path[1].x() != x)
     throw InputError("jerk-limited path: both joint splines need the same knots (at least 2)");
@@ -146,7 +155,7 @@ double seven_segment_bound(const Problem& problem) {
   return lower;
 }
 
-// The grid's bounds on sdot and the rest at both ends under the torque limits.
+// The grid's bounds on sdot and the rest at an end at rest under the torque limits.
 void check_grid(const Problem& problem, const Grid& grid) {
   const std::size_t n = grid.stages();
   for (std::size_t i = 0; i <= n; ++i)
@@ -158,7 +167,7 @@ void check_grid(const Problem& problem, const Grid& grid) {
   if (!torque) return;
   for (const std::size_t i : {std::size_t{0}, n})
     for (int j = 0; j < 2; ++j)
-      if (std::abs(grid.nodes[i].g[j]) > (*torque)[j])
+      if (!problem.ends.moving(i == 0 ? 0 : 1) && std::abs(grid.nodes[i].g[j]) > (*torque)[j])
         throw InputError("limits.torque of joint " + std::to_string(j + 1) + " (" +
                          num((*torque)[j]) +
                          " N m) cannot hold the arm at rest at s = " + num(grid.nodes[i].s) +
@@ -198,9 +207,18 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
                                            const JointLimits& limits, const Vec2& jerk_limit,
                                            const std::function<double(double)>* profile_bound_of_s,
                                            const OptimalOptions& options,
-                                           const JerkSolverSettings& settings, JerkWorkspace& ws) {
-  const Problem problem{arm, path, limits, jerk_limit, profile_bound_of_s};
+                                           const JerkSolverSettings& settings, JerkWorkspace& ws,
+                                           const EndConditions& ends) {
+  const Problem problem{arm, path, limits, jerk_limit, profile_bound_of_s, ends};
   validate_problem(problem);
+  // The interior point's transcription holds both ends at rest: a moving end is
+  // Ipopt's alone.
+  const bool interior = settings.interior_point && !ends.moving();
+  if (ends.moving() && !kIpoptBuiltIn)
+    throw InputError(
+        "limits.jerk with a moving end (path.start_speed or path.end_speed) needs the Ipopt "
+        "solver, which this build does not have (TWOLINK_WITH_IPOPT=OFF): plan from rest, or "
+        "without limits.jerk");
   const double lower = seven_segment_bound(problem);
   Grid& grid = ws.grid;
   make_grid(problem, options.min_stages, settings.end_grading, ws.grid_points, grid);
@@ -229,7 +247,7 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
   NlpOutcome& next = ws.next;
   // The dedicated interior point first; Ipopt from the same start where it fails.
   out.reset();
-  if (settings.interior_point)
+  if (interior)
     log.run(out, [&](NlpOutcome& o) {
       solve_ipm(problem, grid, tight, ws.start, time_scale, settings, nullptr, ws.ipm, o);
     });
@@ -241,8 +259,18 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
       throw detail::NotConverged{"jerk-limited solver: the interior point did not converge (" +
                                  out.message + ") and the Ipopt fallback is not built in " +
                                  "(TWOLINK_WITH_IPOPT=OFF): no motion returned"};
+    // A stated end acceleration: first with it free (which converges from the
+    // raised start), then from that law with it fixed, a small step away.
+    if (ends.sddot[0] || ends.sddot[1]) {
+      Problem free_ends = problem;
+      free_ends.ends.sddot = {};
+      log.run(next, [&](NlpOutcome& o) {
+        solve_nlp(free_ends, grid, tight, ws.start, time_scale, settings, nullptr, o);
+      });
+    }
+    const Iterate& first = next.x.h.size() == n ? next.x : ws.start;
     log.run(out, [&](NlpOutcome& o) {
-      solve_nlp(problem, grid, tight, ws.start, time_scale, settings, nullptr, o);
+      solve_nlp(problem, grid, tight, first, time_scale, settings, nullptr, o);
     });
   }
   if (out.status == JerkSolverStatus::not_converged && settings.past_deadline())
@@ -275,7 +303,7 @@ const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
     next.reset();
     // The interior point continues only from its own solution (with its
     // multipliers); after an Ipopt round, Ipopt continues.
-    if (settings.interior_point && !out.duals.empty())
+    if (interior && !out.duals.empty())
       log.run(next, [&](NlpOutcome& o) {
         solve_ipm(problem, grid, tight, out.x, time_scale, warm, &out.duals, ws.ipm, o);
       });

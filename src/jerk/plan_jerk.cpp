@@ -1,5 +1,6 @@
 #include "jerk/plan_jerk.hpp"
 
+#include <twolink/arm.hpp>
 #include <twolink/speed_fit.hpp>
 
 #include "check.hpp"
@@ -57,6 +58,35 @@ void report_jerk_profile(const Problem& problem, const jerk::Grid& grid, Optimal
   }
 }
 
+// Step of the central difference of the Jacobian along the path [rad of joint
+// motion per unit s]: its error (h^2) and round-off (eps / h) both stay near 1e-12.
+constexpr double kJacobianStep = 1e-6;
+
+// The law of s at the path's ends from the tip's: sdot = v / w, and the tip's
+// acceleration along the path a = w sddot + (t . c) sdot^2, where t is the unit
+// tangent J phi_s / w and c = d/ds (J phi_s) the tip's curvature term per unit s^2.
+jerk::EndConditions end_conditions(const Problem& problem, const JointPath& path) {
+  jerk::EndConditions ends;
+  const std::size_t last = path[0].x().size() - 2;
+  for (std::size_t e = 0; e < 2; ++e) {
+    const double speed = e == 0 ? problem.start_speed : problem.end_speed;
+    if (speed == 0.0) continue;
+    const double s = e == 0 ? path[0].x().front() : path[0].x().back();
+    const PathPoint p = path_point(problem.arm, path, e == 0 ? 0 : last, s);
+    ends.sdot[e] = speed / p.w;
+    const auto& stated = e == 0 ? problem.start_acceleration : problem.end_acceleration;
+    if (!stated) continue;
+    const Mat2 jac = jacobian(problem.arm, p.phi);
+    const Vec2 tangent = jac * p.d1 / p.w;
+    const Mat2 djac = (jacobian(problem.arm, p.phi + kJacobianStep * p.d1) -
+                       jacobian(problem.arm, p.phi - kJacobianStep * p.d1)) /
+                      (2.0 * kJacobianStep);
+    const Vec2 c = jac * p.d2 + djac * p.d1;
+    ends.sddot[e] = (*stated - tangent.dot(c) * ends.sdot[e] * ends.sdot[e]) / p.w;
+  }
+  return ends;
+}
+
 }  // namespace
 
 JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions& options,
@@ -73,9 +103,10 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
   };
   jerk::JerkSolverSettings settings;
   settings.deadline = deadline;
-  const jerk::JerkLimitedResult& r = jerk::plan_jerk_limited(
-      arm, plan.path, problem.limits, *problem.limits.jerk,
-      problem.profile || problem.speed_limit ? &bound : nullptr, options, settings, ws);
+  const jerk::JerkLimitedResult& r =
+      jerk::plan_jerk_limited(arm, plan.path, problem.limits, *problem.limits.jerk,
+                              problem.profile || problem.speed_limit ? &bound : nullptr, options,
+                              settings, ws, end_conditions(problem, plan.path));
   const jerk::Grid& grid = ws.grid;
 
   const std::size_t n = grid.stages();
@@ -124,7 +155,10 @@ JerkStageMaxima solve_jerk_limited(const Problem& problem, const OptimalOptions&
   plan.waypoints.resize(n + 1);
   for (std::size_t k = 0; k <= n; ++k) {
     const jerk::Node& p = grid.nodes[k];
-    const double v = law.sdot[k], a = k < n ? law.sddot[k] : 0.0;  // at rest at the end
+    // The end's acceleration: the last stage's, integrated over it.
+    const double v = law.sdot[k],
+                 a = k < n ? law.sddot[k]
+                           : law.sddot[n - 1] + law.sdddot[n - 1] * (law.t[n] - law.t[n - 1]);
     plan.waypoints[k] = {law.t[k], p.phi, p.d1 * v, p.d1 * a + p.d2 * (v * v)};
   }
 

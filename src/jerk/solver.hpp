@@ -29,6 +29,7 @@
 #include <array>
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,16 @@ struct JerkLimitedResult {
   double jerk_free_estimate = 0.0;  // [s] duration of the internal jerk-free bound
 };
 
+/// The law at the path's two ends ([0] start, [1] end): the speed of s [m/s]
+/// (0: at rest there) and, at a moving end, its acceleration [m/s^2] (unset:
+/// free, the solver chooses it within the limits).
+struct EndConditions {
+  std::array<double, 2> sdot{0.0, 0.0};
+  std::array<std::optional<double>, 2> sddot{};
+  bool moving(std::size_t end) const { return sdot[end] > 0.0; }
+  bool moving() const { return moving(0) || moving(1); }
+};
+
 /// Plans the time-optimal jerk-limited motion along `path` (phi_j(s), the knots
 /// of path[0] are stage boundaries) into ws.result (ws.grid its grid).
 /// limits.velocity, limits.acceleration and jerk are required (finite, > 0);
@@ -106,12 +117,16 @@ struct JerkLimitedResult {
 /// InputError on invalid input (a jerk limit <= 0 or NaN names `limits.jerk`,
 /// the joint and the value), on limits that admit no motion, and when the motion
 /// would take longer than kMaxJerkDuration. Repeated calls on one problem size
-/// allocate nothing but Ipopt's (the fallback's) memory.
+/// allocate nothing but Ipopt's (the fallback's) memory. `ends`: rest to rest
+/// by default; a moving end is solved by Ipopt alone (the interior point's
+/// transcription fixes both ends at rest), at its stated speed and acceleration,
+/// with the acceleration and torque limits kept at that end too.
 const JerkLimitedResult& plan_jerk_limited(const ArmParams& arm,
                                            const std::array<CubicSpline, 2>& path,
                                            const JointLimits& limits, const Vec2& jerk,
                                            const std::function<double(double)>* profile_bound_of_s,
                                            const OptimalOptions& options,
-                                           const JerkSolverSettings& settings, JerkWorkspace& ws);
+                                           const JerkSolverSettings& settings, JerkWorkspace& ws,
+                                           const EndConditions& ends = {});
 
 }  // namespace twolink::jerk

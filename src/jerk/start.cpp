@@ -1,7 +1,8 @@
 // A feasible start for the NLP: a 7-segment rest-to-rest profile of s itself,
 // with speed, acceleration and jerk of s small enough that every joint limit
 // holds everywhere on the path (bounded by the worst |phi_s|, |phi_ss|,
-// |phi_sss| of the grid), sampled at the grid points.
+// |phi_sss| of the grid), sampled at the grid points; raised to the end speeds
+// where an end moves.
 #include "jerk/detail.hpp"
 #include "outcomes.hpp"
 
@@ -35,6 +36,34 @@ Phases seven_segment(double distance, double V, double A, double J) {
   const double ta = w >= a2j ? w / A - A / J : 0.0;
   const double tv = std::max(0.0, (distance - w * ramp(w)) / w);
   return {{tj, ta, tj, tv, tj, ta, tj}, {J, 0.0, -J, 0.0, -J, 0.0, J}};
+}
+
+// A start for a moving end: the rest-to-rest profile raised towards the end
+// speeds (linear in s between them, below kStartMargin of every node's cap), the
+// stage durations from the mean speed of each stage, the accelerations from the
+// speeds' differences (an end's as stated, where it is). Not feasible in general:
+// it only starts Ipopt near a law that leaves and reaches the ends moving.
+void add_end_speeds(const Problem& problem, const Grid& grid, double& duration, Iterate& it) {
+  const std::size_t n = grid.stages();
+  const auto& ends = problem.ends;
+  const double s0 = grid.nodes.front().s, length = grid.nodes.back().s - s0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    const double r = (grid.nodes[i].s - s0) / length;
+    const double raised = std::max(it.sdot[i], ends.sdot[0] * (1.0 - r) + ends.sdot[1] * r);
+    it.sdot[i] = std::min(raised, kStartMargin * grid.nodes[i].cap);
+  }
+  it.sdot.front() = ends.sdot[0];
+  it.sdot.back() = ends.sdot[1];
+  duration = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    it.h[k] = 2.0 * grid.step(k) / (it.sdot[k] + it.sdot[k + 1]);
+    duration += it.h[k];
+  }
+  for (std::size_t i = 1; i < n; ++i)
+    it.sddot[i] = (it.sdot[i + 1] - it.sdot[i - 1]) / (it.h[i - 1] + it.h[i]);
+  it.sddot.front() = ends.moving(0) ? ends.sddot[0].value_or(it.sddot[1]) : 0.0;
+  it.sddot.back() = ends.moving(1) ? ends.sddot[1].value_or(it.sddot[n - 1]) : 0.0;
+  for (std::size_t k = 0; k < n; ++k) it.v[k] = (it.sddot[k + 1] - it.sddot[k]) / it.h[k];
 }
 
 }  // namespace
@@ -126,6 +155,7 @@ void feasible_start(const Problem& problem, const Grid& grid, double& duration, 
   it.h[n - 1] = std::max(duration - time_before, 0.0);
   for (std::size_t k = 0; k < n; ++k)
     it.v[k] = it.h[k] > 0.0 ? (it.sddot[k + 1] - it.sddot[k]) / it.h[k] : 0.0;
+  if (problem.ends.moving()) add_end_speeds(problem, grid, duration, it);
 }
 
 }  // namespace twolink::jerk

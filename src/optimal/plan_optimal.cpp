@@ -209,19 +209,17 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
     throw InputError(
         "arm.mb: a payload range with limits.torque is not kept by the jerk-limited solve "
         "(limits.jerk): give one payload, or remove limits.jerk");
-  // Without a jerk limit the path acceleration jumps from stage to stage: an end
-  // acceleration would hold for no time at all. The jerk-limited solve's start
-  // and bounds are built from rest to rest.
-  if (problem.start_acceleration || problem.end_acceleration)
+  // Without a jerk limit the path acceleration is constant on each stage and
+  // jumps between stages: a stated end acceleration would hold on one stage of a
+  // grid the user does not choose, and the plans it joins would still meet with
+  // a jump in acceleration one stage later. The jerk-limited solve keeps the
+  // acceleration continuous and honours it.
+  if (!problem.limits.jerk && (problem.start_acceleration || problem.end_acceleration))
     throw InputError(std::string(problem.start_acceleration ? "path.start_acceleration"
                                                             : "path.end_acceleration") +
                      ": the time-optimal law without a jerk limit jumps in acceleration at "
-                     "every stage, and the jerk-limited solve plans from rest to rest: remove it");
-  if (problem.limits.jerk && (problem.start_speed > 0.0 || problem.end_speed > 0.0))
-    throw InputError("limits.jerk with a moving end (path.start_speed " + num(problem.start_speed) +
-                     " m/s, path.end_speed " + num(problem.end_speed) +
-                     " m/s): the jerk-limited solve plans from rest to rest; remove limits.jerk "
-                     "or the end speeds");
+                     "every stage, so an end acceleration would hold for no time: remove it, or "
+                     "give limits.jerk (the jerk-limited solve honours it)");
   result = Result{};
   result.method = Method::optimal;
   result.problem = problem;
