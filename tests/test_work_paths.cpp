@@ -386,8 +386,10 @@ TEST(MovingEnds, ThePaperMethodRefusesThemByName) {
   const auto jerk = config(kLineUp + ", end_speed: 0.2}\n", ".");
   io::Config j = jerk;
   j.problem.limits.jerk = Vec2(1000.0, 1000.0);
-  EXPECT_THAT(input_error_message([&] { plan(j.problem, j.method); }),
-              AllOf(HasSubstr("limits.jerk"), HasSubstr("path.end_speed 0.2")));
+  // With a jerk limit the optimal method plans a moving end too (test_jerk_moving_ends).
+  const Result moving = plan(j.problem, j.method);
+  ASSERT_TRUE(moving.has_motion()) << moving.status.message;
+  EXPECT_NEAR(moving.tip_speed(moving.duration), 0.2, 1e-9);
   EXPECT_THAT(input_error_message([] { config(kLineUp + ", end_speed: -1}\n"); }),
               AllOf(HasSubstr("path.end_speed"), HasSubstr("-1")));
 }
