@@ -7,6 +7,7 @@
 
 #include <twolink/arm.hpp>
 #include <twolink/planner.hpp>
+#include <twolink/version.hpp>
 
 #include <gtest/gtest.h>
 
@@ -68,12 +69,17 @@ double tip_acceleration_along(const Result& r, double t) {
   return v.normalized().dot(a);
 }
 
+// The interior-point transcription holds both ends at rest: a moving end is
+// solved by the Ipopt fallback alone.
+constexpr const char* kNeedsIpopt = "a moving end with limits.jerk needs the Ipopt fallback";
+
 const std::string kFirst = "path: {start: [0.30, -0.10], segments: [{line: {to: [0.30, 0.0]}}], "
                            "end_speed: 0.3";
 const std::string kSecond = "path: {start: [0.30, 0.0], segments: [{line: {to: [0.30, 0.10]}}], "
                             "start_speed: 0.3";
 
 TEST(JerkMovingEnds, APlanEndingAtASpeedJoinsOneStartingAtIt) {
+  if (!kWithIpopt) GTEST_SKIP() << kNeedsIpopt;
   const Result a = plan_text(kFirst + "}\n");
   const Result b = plan_text(kSecond + "}\n");
   EXPECT_NEAR(a.tip_speed(a.duration), 0.3, 1e-9);
@@ -87,6 +93,7 @@ TEST(JerkMovingEnds, APlanEndingAtASpeedJoinsOneStartingAtIt) {
 }
 
 TEST(JerkMovingEnds, StatedEqualAccelerationsJoinWithOneJointAcceleration) {
+  if (!kWithIpopt) GTEST_SKIP() << kNeedsIpopt;
   const double accel = 0.5;  // [m/s^2] along the path
   const Result a = plan_text(kFirst + ", end_acceleration: 0.5}\n");
   const Result b = plan_text(kSecond + ", start_acceleration: 0.5}\n");
@@ -100,6 +107,7 @@ TEST(JerkMovingEnds, StatedEqualAccelerationsJoinWithOneJointAcceleration) {
 }
 
 TEST(JerkMovingEnds, StartStateContinuesASampledState) {
+  if (!kWithIpopt) GTEST_SKIP() << kNeedsIpopt;
   const Result whole =
       plan_text("path: {start: [0.30, -0.10], segments: [{line: {to: [0.30, 0.10]}}]}\n");
   const double t = 0.4 * whole.duration;
@@ -120,6 +128,17 @@ TEST(JerkMovingEnds, StartStateContinuesASampledState) {
   // new plan may choose its acceleration at the start freely).
   EXPECT_LE(rest.duration, (whole.duration - t) * (1.0 + 1e-3));
   expect_limits_hold(rest);
+}
+
+// Without the fallback the plan is refused, naming the missing solver and what
+// plans instead, and no motion is returned.
+TEST(JerkMovingEnds, WithoutIpoptAMovingEndIsRefusedSayingWhy) {
+  if (kWithIpopt) GTEST_SKIP() << "this build has the Ipopt fallback";
+  const io::Config c = io::parse_config(kHead + kFirst + "}\n", "moving.yaml");
+  const Result r = plan(c.problem, c.method);
+  EXPECT_FALSE(r.has_motion());
+  EXPECT_NE(r.status.message.find("TWOLINK_WITH_IPOPT=OFF"), std::string::npos)
+      << r.status.message;
 }
 
 }  // namespace
