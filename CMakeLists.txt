@@ -106,6 +106,8 @@ add_library(twolink
   src/geometric_path.cpp
   src/path_refinement.cpp
   src/position_limits.cpp
+  src/cell/cell.cpp
+  src/cell/validate.cpp
   src/optimal/path.cpp
   src/optimal/constraints.cpp
   src/optimal/reachability.cpp
@@ -208,6 +210,7 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
     io/config.cpp
     io/config_path.cpp
     io/config_program.cpp
+    io/config_cell.cpp
     io/config_ros.cpp
     io/plan_writer.cpp
     io/joint_trajectory.cpp

@@ -309,8 +309,9 @@ Config parse_config(const std::string& text, const std::string& source, const st
   if (!root.IsMap()) r.fail(root, "the configuration", "must be a mapping of keys to values");
   for (const auto& assignment : overrides) apply_override(root, assignment);
   // The task's keys, and every registered method's option keys.
-  std::set<std::string> keys{"method", "arm",         "elbow",  "path", "limits", "speed_profile",
-                             "output", "speed_limit", "joints", "ros",  "moves",  "start_state"};
+  std::set<std::string> keys{"method",        "arm",         "elbow",       "path",   "limits",
+                             "speed_profile", "output",      "speed_limit", "joints", "ros",
+                             "moves",         "start_state", "cell"};
   std::string method_names;
   for (const Method& m : registered_methods()) {
     for (const auto& k : method_entry(m).option_keys) keys.insert(k);
@@ -356,6 +357,7 @@ Config parse_config(const std::string& text, const std::string& source, const st
   if (!root["limits"]) r.fail(root, "the configuration", "needs the key 'limits'");
   p.limits = read_limits(r, root["limits"]);
   read_speed_keys(r, root, p);
+  if (const auto cell = root["cell"]) p.cell = read_cell(r, cell);  // before the moves copy p
   if (program) {
     c.program = read_program(r, root["moves"], base_dir, p);
     p = c.program.moves.front().problem;

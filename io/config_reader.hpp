@@ -124,6 +124,9 @@ void apply_override(YAML::Node& root, const std::string& assignment);
 void read_joints(const Reader& r, const YAML::Node& node, Config& c);
 PointBound read_ros(const Reader& r, const YAML::Node& node);
 
+// `cell:` (config_cell.cpp): body radii, clearance and obstacles, validated.
+Cell read_cell(const Reader& r, const YAML::Node& node);
+
 // The path readers (config_path.cpp).
 // The path's points; `notes` (if given) collects the repeated points a file
 // dropped and the warnings on knots that turn sharply.

@@ -136,6 +136,7 @@ void validate(const Problem& problem) {
   detail::validate_tolerance(problem);
   if (problem.speed_limit) detail::require_positive("speed_limit", *problem.speed_limit);
   validate_ends(problem);
+  if (problem.cell) validate(*problem.cell);
   if (problem.geometry) {
     // The knots must be the geometry's own (the planner refines them together).
     constexpr double kOnGeometry = 1e-9;  // [m]

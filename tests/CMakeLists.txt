@@ -195,3 +195,6 @@ endif()
 twolink_add_test(test_limit_matrix)
 twolink_add_test(test_program)
 target_link_libraries(test_program PRIVATE twolink_io nlohmann_json::nlohmann_json)
+
+twolink_add_test(test_cell)
+target_link_libraries(test_cell PRIVATE twolink_io)

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <twolink/arm.hpp>
+#include <twolink/cell.hpp>
 #include <twolink/geometric_path.hpp>
 #include <twolink/limits.hpp>
 #include <twolink/profile.hpp>
@@ -67,6 +68,8 @@ struct Problem {
   /// velocity must point along the path, and start_speed (left at 0, or the same)
   /// follows from it (with_start_state, which the planner calls).
   std::optional<StartState> start_state;
+  /// The obstacles around the arm and the arm's body radii (empty: no cell key).
+  std::optional<Cell> cell;
 
   /// Whether the motion starts or ends moving, or a start state is given.
   bool moving_ends() const {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <twolink/arm.hpp>
+#include <twolink/cell.hpp>
 #include <twolink/dynamics.hpp>
 #include <twolink/limits.hpp>
 #include <twolink/method.hpp>
