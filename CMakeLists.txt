@@ -108,6 +108,7 @@ add_library(twolink
   src/position_limits.cpp
   src/cell/cell.cpp
   src/cell/validate.cpp
+  src/cell/clearance_check.cpp
   src/optimal/path.cpp
   src/optimal/constraints.cpp
   src/optimal/reachability.cpp

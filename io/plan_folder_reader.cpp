@@ -147,7 +147,9 @@ PlanFolder read_plan_folder(const fs::path& dir) {
     throw InputError(fmt::format("'{}': plan.json is of method {}, summary.json of method {}", name,
                                  plan.string("/method"), method_name));
   if (plan.has("/final_label")) p.final_label = plan.string("/final_label");
-  p.trajectory = table(dir, summary.has("/moves") ? pf::kProgramTrajectory : pf::kTrajectory);
+  p.trajectory = table(dir, pf::trajectory_file(summary.has("/moves"),
+                                                summary.has("/final/min_clearance") &&
+                                                    !summary.is_null("/final/min_clearance")));
   if (summary.has("/moves")) {
     const json& moves = summary.at("/moves");
     if (!moves.is_array()) throw InputError(summary.file + ": /moves is not a list");

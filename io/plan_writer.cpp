@@ -37,6 +37,25 @@ std::string field(const std::optional<double>& v) { return v ? fmt::format("{}",
 
 std::string header_line(const pf::File& file) { return std::string(file.header) + "\n"; }
 
+// The obstacles as the configuration gives them (`twolink check` reads them back).
+json cell_obstacles_json(const Cell& cell) {
+  json list = json::array();
+  for (const Obstacle& o : cell.obstacles) {
+    json j = {{"name", o.name}};
+    if (const auto* circle = std::get_if<CircleShape>(&o.shape)) {
+      j["circle"] = {{"center", pair(circle->center)}, {"radius", circle->radius}};
+    } else {
+      json points = json::array();
+      for (const Vec2& p : std::get<PolygonShape>(o.shape)) points.push_back(pair(p));
+      j["polygon"] = points;
+    }
+    if (o.motion && o.motion->velocity) j["motion"] = {{"velocity", pair(*o.motion->velocity)}};
+    if (o.motion && !o.motion->velocity) j["motion"] = {{"waypoints", o.motion->waypoints}};
+    list.push_back(j);
+  }
+  return list;
+}
+
 // The task's geometry, tip-speed cap and position limits.
 void add_task_checks(json& s, json& final_, const Result& r) {
   const Problem& in = r.problem;
@@ -49,6 +68,22 @@ void add_task_checks(json& s, json& final_, const Result& r) {
   final_["max_tip_speed"] = r.max_tip_speed();
   final_["speed_limit_ok"] =
       r.checks.tip_speed_ratio ? json(r.checks.holds(LimitKind::speed_limit)) : json(nullptr);
+  if (in.cell) {
+    const Cell& cell = *in.cell;
+    s["cell"]["clearance"] = cell.clearance;
+    s["cell"]["link_radius"] = pair(cell.link_radius);
+    s["cell"]["tool_radius"] = cell.tool();
+    s["cell"]["obstacles"] = cell_obstacles_json(cell);
+    const auto& c = r.min_clearance;
+    final_["min_clearance"] =
+        c ? json{{"distance", c->distance},
+                 {"obstacle", cell.obstacles[c->obstacle].name},
+                 {"body", std::string(body_name(c->body))},
+                 {"t", c->t},
+                 {"s", c->s}}
+          : json(nullptr);
+  }
+  if (!r.elbow_choice.empty()) s["elbow_choice"] = r.elbow_choice;
   if (in.limits.position) {
     const auto& pos = *in.limits.position;
     s["limits"]["position"] = json::array({pair(pos[0]), pair(pos[1])});
@@ -146,12 +181,14 @@ std::string summary_json(const Result& r, const MethodReport& report,
 }
 
 std::string trajectory_csv(const std::vector<Sample>& samples, bool program) {
-  std::string csv = header_line(program ? pf::kProgramTrajectory : pf::kTrajectory);
+  const bool cell = !samples.empty() && samples.front().clearance.has_value();
+  std::string csv = header_line(pf::trajectory_file(program, cell));
   for (const auto& s : samples) {
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", s.t, s.phi[0], s.phi[1],
                        s.dphi[0], s.dphi[1], s.ddphi[0], s.ddphi[1], s.dddphi[0], s.dddphi[1],
                        s.tip[0], s.tip[1], s.speed, field(s.profile_speed), s.tau[0], s.tau[1]);
-    csv += program ? fmt::format(",{}\n", s.move) : std::string("\n");
+    if (program) csv += fmt::format(",{}", s.move);
+    csv += s.clearance ? fmt::format(",{}\n", *s.clearance) : std::string("\n");
   }
   return csv;
 }
@@ -206,7 +243,8 @@ std::string whole_plan_json(const std::string& figure_data, const std::string& s
   for (std::size_t i = 0; i + 1 < summary.size(); ++i)  // without its final newline
     out += summary[i] == '\n' ? std::string("\n  ") : std::string(1, summary[i]);
   out += ",\n  \"trajectory\": {\n    \"columns\": [";
-  const std::string_view header = program ? pf::kProgramTrajectory.header : pf::kTrajectory.header;
+  const bool cell = !samples.empty() && samples.front().clearance.has_value();
+  const std::string_view header = pf::trajectory_file(program, cell).header;
   for (std::size_t start = 0; start <= header.size();) {
     const std::size_t comma = std::min(header.find(',', start), header.size());
     out += fmt::format("{}\"{}\"", start == 0 ? "" : ", ", header.substr(start, comma - start));
@@ -219,7 +257,9 @@ std::string whole_plan_json(const std::string& figure_data, const std::string& s
                        i == 0 ? "" : ",", q.t, q.phi[0], q.phi[1], q.dphi[0], q.dphi[1], q.ddphi[0],
                        q.ddphi[1], q.dddphi[0], q.dddphi[1], q.tip[0], q.tip[1], q.speed,
                        q.profile_speed ? fmt::format("{}", *q.profile_speed) : "null", q.tau[0],
-                       q.tau[1], program ? fmt::format(",{}", q.move) : std::string());
+                       q.tau[1],
+                       (program ? fmt::format(",{}", q.move) : std::string()) +
+                           (q.clearance ? fmt::format(",{}", *q.clearance) : std::string()));
   }
   out += "\n    ]\n  }\n}\n";
   return out;

@@ -34,7 +34,8 @@ void bind_result_pieces(py::module_& m) {
       .value("torque", LimitKind::torque)
       .value("position", LimitKind::position)
       .value("speed_limit", LimitKind::speed_limit)
-      .value("speed_profile", LimitKind::speed_profile);
+      .value("speed_profile", LimitKind::speed_profile)
+      .value("moving_obstacles", LimitKind::moving_obstacles);
   py::class_<LimitChecks>(m, "LimitChecks",
                           "The maxima against the limits, as ratios (max / limit per joint); a "
                           "limit holds while its ratio is at most 1 + tolerance.")

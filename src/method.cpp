@@ -24,6 +24,7 @@ std::string_view config_key(LimitKind kind) {
     case LimitKind::position: return "limits.position";
     case LimitKind::speed_limit: return "speed_limit";
     case LimitKind::speed_profile: return "speed_profile";
+    case LimitKind::moving_obstacles: return "cell.obstacles.motion";
   }
   return "unknown";
 }
@@ -38,6 +39,7 @@ bool sets(const Problem& problem, LimitKind kind) {
     case LimitKind::speed_limit: return problem.speed_limit.has_value();
     case LimitKind::speed_profile:
       return problem.profile.has_value() || problem.arc_length_profile.has_value();
+    case LimitKind::moving_obstacles: return problem.cell && problem.cell->has_moving();
   }
   return false;
 }

@@ -1,5 +1,6 @@
 #include <twolink/planner.hpp>
 
+#include "cell/clearance_check.hpp"
 #include "methods.hpp"
 #include "path_refinement.hpp"
 #include "position_limits.hpp"
@@ -43,6 +44,12 @@ namespace {
 
 // A kind the method refuses is invalid input naming the method and the key.
 void require_supported(const MethodEntry& entry, const Problem& problem) {
+  if (sets(problem, LimitKind::moving_obstacles) &&
+      entry.handling(LimitKind::moving_obstacles) == LimitHandling::refuses)
+    throw InputError("method '" + entry.method.name() +
+                     "' cannot honour moving obstacles: obstacle '" + first_moving(*problem.cell) +
+                     "' moves (cell.obstacles motion); remove its motion or choose a method that "
+                     "keeps clear of moving obstacles");
   for (LimitKind kind : kLimitKinds)
     if (sets(problem, kind) && entry.handling(kind) == LimitHandling::refuses)
       throw InputError("method '" + entry.method.name() + "' cannot honour " +
@@ -142,8 +149,34 @@ void plan_branch(const Problem& problem, const MethodOptions& options, const Met
     detail::plan_on_geometry(p, method, detail::check_position_limits, result);
     return;
   }
+  // A joint path that does not depend on its time law is checked against the
+  // fixed obstacles before the time law is planned.
+  if (entry.plan_path && p.cell && p.cell->has_static()) {
+    Result path;
+    entry.plan_path(p, path);
+    detail::check_path_clearance(path);
+  }
   method(p, result);
   if (result.has_motion()) detail::check_position_limits(result);
+}
+
+// One elbow branch with the cell: the knots' poses first (before any timing),
+// the planned motion after.
+void plan_branch_in_cell(const Problem& problem, const MethodOptions& options,
+                         const MethodEntry& entry, MethodWorkspace* ws, Result& result) {
+  detail::check_knot_clearance(problem);
+  plan_branch(problem, options, entry, ws, result);
+  detail::finish_clearance(result);
+}
+
+// The result of a branch that comes too close to an obstacle: nothing planned.
+void infeasible(const Problem& problem, const MethodOptions& options, const std::string& why,
+                Result& result) {
+  result = Result{};
+  result.method = options.method;
+  result.options = options;
+  result.problem = problem;
+  result.status = {StatusCode::infeasible, why};
 }
 
 void plan_elbow(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
@@ -154,25 +187,49 @@ void plan_elbow(const Problem& problem, const MethodOptions& options, detail::Pl
   require_supported(entry, problem);
   MethodWorkspace* method_ws = ws.of(entry);
   if (problem.elbow != Elbow::automatic) {
-    plan_branch(problem, options, entry, method_ws, result);
-    return;
-  }
-  // Positive unless only negative keeps the position limits.
-  Problem p = problem;
-  p.elbow = Elbow::positive;
-  try {
-    plan_branch(p, options, entry, method_ws, result);
-    return;
-  } catch (const detail::PositionLimitError& positive) {
-    p.elbow = Elbow::negative;
     try {
-      plan_branch(p, options, entry, method_ws, result);
-    } catch (const detail::PositionLimitError& negative) {
-      throw InputError(
-          std::string("elbow: auto: neither branch stays within limits.position; positive: ") +
-          positive.what() + "; negative: " + negative.what());
+      plan_branch_in_cell(problem, options, entry, method_ws, result);
+    } catch (const detail::ClearanceError& e) {
+      infeasible(problem, options, e.what(), result);
     }
+    return;
   }
+  // Positive unless only negative keeps the position limits and the clearance.
+  // What each branch hits, for the message when neither does.
+  struct Hit {
+    std::string what;
+    bool position = false;  // limits.position (else cell.clearance)
+  };
+  const auto attempt = [&](Elbow elbow) -> std::optional<Hit> {
+    Problem p = problem;
+    p.elbow = elbow;
+    try {
+      plan_branch_in_cell(p, options, entry, method_ws, result);
+    } catch (const detail::PositionLimitError& e) {
+      return Hit{e.what(), true};
+    } catch (const detail::ClearanceError& e) {
+      return Hit{e.what(), false};
+    }
+    return std::nullopt;
+  };
+  const auto positive = attempt(Elbow::positive);
+  if (!positive) return;
+  const auto negative = attempt(Elbow::negative);
+  if (!negative) {
+    result.elbow_choice = "elbow: auto took the negative branch: the positive one " +
+                          std::string(positive->position ? "leaves limits.position: "
+                                                         : "does not keep cell.clearance: ") +
+                          positive->what;
+    return;
+  }
+  if (positive->position && negative->position)
+    throw InputError(
+        std::string("elbow: auto: neither branch stays within limits.position; positive: ") +
+        positive->what + "; negative: " + negative->what);
+  infeasible(problem, options,
+             "elbow: auto: neither branch keeps cell.clearance and limits.position; positive: " +
+                 positive->what + "; negative: " + negative->what,
+             result);
 }
 
 void run(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,

@@ -110,7 +110,8 @@ bool LimitChecks::holds(LimitKind kind) const {
     case LimitKind::torque: return !torque_ratio || within(*torque_ratio);
     case LimitKind::jerk: return !jerk_ratio || within(*jerk_ratio);
     case LimitKind::speed_limit: return !tip_speed_ratio || *tip_speed_ratio <= bound;
-    case LimitKind::position:  // a path beyond them is an input error, never a plan
+    case LimitKind::position:          // a path beyond them is an input error, never a plan
+    case LimitKind::moving_obstacles:  // a motion that meets one is infeasible, never a plan
     case LimitKind::speed_profile: return true;
   }
   return true;
@@ -240,6 +241,9 @@ std::vector<Sample> sample(const Result& result, double rate) {
   samples.reserve(times.size());
   const MethodEntry* entry = result.problem.profile ? &method_entry(result.method) : nullptr;
   JointState s;
+  // With obstacles, the least distance to them at each sample.
+  const Cell* cell =
+      result.problem.cell && !result.problem.cell->obstacles.empty() ? &*result.problem.cell : nullptr;
   for (double t : times) {
     result.at_time(t, s);
     Sample q{};
@@ -253,6 +257,7 @@ std::vector<Sample> sample(const Result& result, double rate) {
     if (entry) q.profile_speed = entry->profile_speed(result, t);
     q.tau = inverse_dynamics(result.arm_at(t), s.phi, s.dphi, s.ddphi);
     q.move = result.move_at(t);
+    if (cell) q.clearance = clearance(arm, *cell, s.phi, t).distance;
     samples.push_back(q);
   }
   return samples;

@@ -198,3 +198,4 @@ target_link_libraries(test_program PRIVATE twolink_io nlohmann_json::nlohmann_js
 
 twolink_add_test(test_cell)
 target_link_libraries(test_cell PRIVATE twolink_io)
+twolink_add_test(test_cell_plan)

@@ -78,10 +78,18 @@ struct Clearance {
 Clearance clearance(const ArmParams& arm, const Cell& cell, const Vec2& phi, double t,
                     ObstacleSet which = ObstacleSet::all);
 
+/// The least distance between the arm at phi and one obstacle, cell.obstacles[index],
+/// placed at time t [s] (over the three bodies).
+Clearance clearance_to(const ArmParams& arm, const Cell& cell, std::size_t index, const Vec2& phi,
+                       double t);
+
 /// The surface distance [m] between one body of the arm at phi and one obstacle
 /// placed at time t [s].
 double body_distance(const ArmParams& arm, const Cell& cell, Body body, const Vec2& phi,
                      const Obstacle& obstacle, double t);
+
+/// The name of the cell's first moving obstacle ("" when none moves).
+std::string first_moving(const Cell& cell);
 
 /// Whether an obstacle belongs to a set.
 inline bool in_set(const Obstacle& obstacle, ObstacleSet which) {

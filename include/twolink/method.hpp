@@ -46,18 +46,21 @@ std::optional<Method> method_from_string(std::string_view name);
 
 /// Every kind of limit a problem can set, declared once.
 enum class LimitKind {
-  velocity,       // limits.velocity [rad/s]
-  acceleration,   // limits.acceleration [rad/s^2]
-  jerk,           // limits.jerk [rad/s^3]
-  torque,         // limits.torque [N m]
-  position,       // limits.position [rad]
-  speed_limit,    // speed_limit: the tip-speed cap [m/s]
-  speed_profile,  // speed_profile: the tip speed along the path [m/s]
+  velocity,          // limits.velocity [rad/s]
+  acceleration,      // limits.acceleration [rad/s^2]
+  jerk,              // limits.jerk [rad/s^3]
+  torque,            // limits.torque [N m]
+  position,          // limits.position [rad]
+  speed_limit,       // speed_limit: the tip-speed cap [m/s]
+  speed_profile,     // speed_profile: the tip speed along the path [m/s]
+  moving_obstacles,  // cell.obstacles with a motion: kept clear of at every instant
 };
-inline constexpr std::array kLimitKinds{
-    LimitKind::velocity, LimitKind::acceleration, LimitKind::jerk,         LimitKind::torque,
-    LimitKind::position, LimitKind::speed_limit,  LimitKind::speed_profile};
-/// The configuration key of a kind: "limits.velocity", ..., "speed_limit", "speed_profile".
+inline constexpr std::array kLimitKinds{LimitKind::velocity,      LimitKind::acceleration,
+                                        LimitKind::jerk,          LimitKind::torque,
+                                        LimitKind::position,      LimitKind::speed_limit,
+                                        LimitKind::speed_profile, LimitKind::moving_obstacles};
+/// The configuration key of a kind: "limits.velocity", ..., "speed_limit", "speed_profile",
+/// "cell.obstacles.motion".
 std::string_view config_key(LimitKind kind);
 /// Whether the problem sets a limit of this kind.
 bool sets(const Problem& problem, LimitKind kind);

@@ -68,6 +68,17 @@ struct MoveRecord {
   double duration() const { return t_end - t_start; }  // [s]
 };
 
+/// The least distance between the arm's bodies and the cell's obstacles over
+/// the whole motion: a lower bound between samples, never above what a dense
+/// sampling finds.
+struct MinClearance {
+  double distance = 0.0;     // [m] surface to surface; <= 0 contact or overlap
+  std::size_t obstacle = 0;  // index into problem.cell->obstacles
+  Body body = Body::link1;
+  double t = 0.0;  // [s] where it is least
+  double s = 0.0;  // [m] the tip's arc length along the motion at t
+};
+
 class Result {
  public:
   Method method = Method::paper;
@@ -88,6 +99,11 @@ class Result {
   std::optional<double> max_path_deviation;
   /// Rounds of "plan, measure, insert knots" the geometry needed (0: none).
   int path_refinements = 0;
+  /// With a cell that has obstacles, over the planned motion; nullopt otherwise.
+  std::optional<MinClearance> min_clearance;
+  /// elbow: auto: why the positive branch was passed over ("" when it was taken
+  /// or the elbow was given).
+  std::string elbow_choice;
   /// A program's moves in time order (program.hpp); empty for a single move.
   std::vector<MoveRecord> moves;
   /// What the method computed beyond the common result (PaperDetails for the
@@ -160,6 +176,7 @@ struct Sample {
   std::optional<double> profile_speed;  // [m/s], when the problem has a profile
   Vec2 tau;                             // joint torques [N m]
   std::size_t move = 0;                 // a program's move at t (Result::move_at); 0 otherwise
+  std::optional<double> clearance;      // [m] least distance to the cell's obstacles, with a cell
 };
 
 /// Sample times: k / rate below duration, then duration itself. rate > 0 [Hz].

@@ -47,6 +47,12 @@ bool Cell::has_static() const {
   return std::any_of(obstacles.begin(), obstacles.end(), [](const auto& o) { return !o.moves(); });
 }
 
+std::string first_moving(const Cell& cell) {
+  for (const Obstacle& o : cell.obstacles)
+    if (o.moves()) return o.name;
+  return "";
+}
+
 std::string_view body_name(Body body) {
   switch (body) {
     case Body::link1: return "link1";
@@ -97,23 +103,50 @@ double body_distance(const ArmParams& arm, const Cell& cell, Body body, const Ve
   return 0.0;
 }
 
+namespace {
+
+// The least distance over the bodies to obstacle i, the body cores given.
+Clearance least_to(const Cell& cell, std::size_t i, const BgSegment& link1, const BgSegment& link2,
+                   const BgPoint& tool, double t) {
+  const Obstacle& o = cell.obstacles[i];
+  const Vec2 offset = o.offset_at(t);
+  const double d[] = {core_distance(link1, o.shape, offset) - cell.link_radius[0],
+                      core_distance(link2, o.shape, offset) - cell.link_radius[1],
+                      core_distance(tool, o.shape, offset) - cell.tool()};
+  Clearance least;
+  for (std::size_t b = 0; b < kBodies.size(); ++b)
+    if (d[b] < least.distance) least = {d[b], i, kBodies[b]};
+  return least;
+}
+
+struct Cores {
+  BgSegment link1, link2;
+  BgPoint tool;
+};
+
+Cores cores(const ArmParams& arm, const Vec2& phi) {
+  const Vec2 elbow(arm.l1 * std::cos(phi[0]), arm.l1 * std::sin(phi[0]));
+  const Vec2 tip = forward_kinematics(arm, phi);
+  return {BgSegment(BgPoint(0.0, 0.0), point(elbow)), BgSegment(point(elbow), point(tip)),
+          point(tip)};
+}
+
+}  // namespace
+
+Clearance clearance_to(const ArmParams& arm, const Cell& cell, std::size_t index, const Vec2& phi,
+                       double t) {
+  const Cores c = cores(arm, phi);
+  return least_to(cell, index, c.link1, c.link2, c.tool, t);
+}
+
 Clearance clearance(const ArmParams& arm, const Cell& cell, const Vec2& phi, double t,
                     ObstacleSet which) {
   Clearance least;
-  const Vec2 elbow(arm.l1 * std::cos(phi[0]), arm.l1 * std::sin(phi[0]));
-  const Vec2 tip = forward_kinematics(arm, phi);
-  const BgSegment link1(BgPoint(0.0, 0.0), point(elbow));
-  const BgSegment link2(point(elbow), point(tip));
-  const BgPoint tool = point(tip);
+  const Cores c = cores(arm, phi);
   for (std::size_t i = 0; i < cell.obstacles.size(); ++i) {
-    const Obstacle& o = cell.obstacles[i];
-    if (!in_set(o, which)) continue;
-    const Vec2 offset = o.offset_at(t);
-    const double d[] = {core_distance(link1, o.shape, offset) - cell.link_radius[0],
-                        core_distance(link2, o.shape, offset) - cell.link_radius[1],
-                        core_distance(tool, o.shape, offset) - cell.tool()};
-    for (std::size_t b = 0; b < kBodies.size(); ++b)
-      if (d[b] < least.distance) least = {d[b], i, kBodies[b]};
+    if (!in_set(cell.obstacles[i], which)) continue;
+    const Clearance one = least_to(cell, i, c.link1, c.link2, c.tool, t);
+    if (one.distance < least.distance) least = one;
   }
   return least;
 }

@@ -131,11 +131,19 @@ MethodEntry optimal_method_entry() {
   e.method = Method::optimal;
   e.summary = "time-optimal along the fixed path (TOPP-RA), jerk-limited with limits.jerk";
   using L = LimitHandling;
-  // velocity, acceleration, jerk, torque, position, speed_limit, speed_profile
-  e.limits = {L::imposes, L::imposes, L::imposes, L::imposes, L::imposes, L::imposes, L::imposes};
+  // velocity, acceleration, jerk, torque, position, speed_limit, speed_profile,
+  // moving_obstacles
+  e.limits = {L::imposes, L::imposes, L::imposes, L::imposes, L::imposes,
+              L::imposes, L::imposes, L::refuses};  // moving obstacles: refused until the time law
+                                                    // keeps clear of them
   e.moving_ends = true;
   e.plan = [](const Problem& problem, const MethodOptions& options, MethodWorkspace* ws,
               Result& result) {
+    // The jerk-limited solve plans a time law of its own, blind to the obstacles.
+    if (problem.limits.jerk && problem.cell && problem.cell->has_moving())
+      throw InputError("method 'optimal' with limits.jerk (the jerk-limited solve) cannot honour "
+                       "moving obstacles: obstacle '" +
+                       first_moving(*problem.cell) + "' moves; remove limits.jerk or its motion");
     plan_optimal(problem, options.optimal, static_cast<OptimalMethodWorkspace&>(*ws), result);
   };
   e.plan_path = plan_optimal_path;

@@ -221,8 +221,10 @@ MethodEntry paper_method_entry() {
   e.method = Method::paper;
   e.summary = "the paper's two phases: linear time scaling, then the iterative speed fit";
   using L = LimitHandling;
-  // velocity, acceleration, jerk, torque, position, speed_limit, speed_profile
-  e.limits = {L::imposes, L::imposes, L::reports, L::reports, L::imposes, L::imposes, L::follows};
+  // velocity, acceleration, jerk, torque, position, speed_limit, speed_profile,
+  // moving_obstacles
+  e.limits = {L::imposes, L::imposes, L::reports, L::reports,
+              L::imposes, L::imposes, L::follows, L::refuses};
   e.plan = [](const Problem& problem, const MethodOptions& options, MethodWorkspace* ws,
               Result& result) {
     plan_paper(problem, options.paper, static_cast<PaperWorkspace&>(*ws), result);

@@ -1,6 +1,7 @@
 #include <twolink/planner.hpp>
 #include <twolink/program.hpp>
 
+#include "cell/clearance_check.hpp"
 #include "check.hpp"
 #include "position_limits.hpp"
 #include "program/joined.hpp"
@@ -65,6 +66,7 @@ Result plan_moves(const Program& program, const MethodOptions& options, Elbow el
   whole.geometry.reset();  // each move has its own
   Result out;
   detail::join_parts(std::move(parts), std::move(whole), true, out);
+  detail::finish_clearance_status(out);  // over the program's timeline
   return out;
 }
 

@@ -26,6 +26,23 @@ inline constexpr std::string_view kMoveColumn = "move";
 inline constexpr File kProgramTrajectory{
     "trajectory.csv",
     "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2,dddphi1,dddphi2,y,z,speed,profile_speed,tau1,tau2,move"};
+// With a cell that has obstacles, one more column, last: the least distance [m]
+// between the arm's bodies and the obstacles at each sample.
+inline constexpr std::string_view kClearanceColumn = "clearance";
+inline constexpr File kCellTrajectory{
+    "trajectory.csv",
+    "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2,dddphi1,dddphi2,y,z,speed,profile_speed,tau1,tau2,"
+    "clearance"};
+inline constexpr File kProgramCellTrajectory{
+    "trajectory.csv",
+    "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2,dddphi1,dddphi2,y,z,speed,profile_speed,tau1,tau2,move,"
+    "clearance"};
+/// The trajectory file of a plan: with a move column for a program, a clearance
+/// column with obstacles.
+inline constexpr const File& trajectory_file(bool program, bool cell) {
+  if (cell) return program ? kProgramCellTrajectory : kCellTrajectory;
+  return program ? kProgramTrajectory : kTrajectory;
+}
 inline constexpr File kKnots{"knots.csv",
                              "knot,t,y,z,phi1,phi2,dphi1,dphi2,speed,profile_speed,error"};
 // The paper's method only: its stages before the final motion.
