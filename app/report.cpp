@@ -38,10 +38,11 @@ void task_lines(std::string& s, const Result& r) {
         r.problem.knots.size(), r.path_refinements, *r.max_path_deviation,
         r.problem.tolerance ? fmt::format(" (tolerance {:.3g} m)", *r.problem.tolerance) : "");
   if (const auto& c = r.min_clearance; c && r.problem.cell)
-    s += fmt::format("  clearance     {:.4f} m (cell.clearance {:.4f} m): {} to obstacle '{}' at t = "
-                     "{:.4f} s, s = {:.4f} m\n",
-                     c->distance, r.problem.cell->clearance, body_name(c->body),
-                     r.problem.cell->obstacles[c->obstacle].name, c->t, c->s);
+    s += fmt::format(
+        "  clearance     {:.4f} m (cell.clearance {:.4f} m): {} to obstacle '{}' at t = "
+        "{:.4f} s, s = {:.4f} m\n",
+        c->distance, r.problem.cell->clearance, body_name(c->body),
+        r.problem.cell->obstacles[c->obstacle].name, c->t, c->s);
   if (!r.elbow_choice.empty()) s += "  " + r.elbow_choice + "\n";
   if (r.problem.speed_limit)
     s += fmt::format("  tip speed     {:.4f} / {:.4f} m/s ({:5.1f} %)\n", r.max_tip_speed(),

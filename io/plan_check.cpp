@@ -56,6 +56,8 @@ YAML::Node planned_node(const PlannedMotion& m) {
     root["limits"]["position"] = p;
   }
   if (m.speed_limit) root["speed_limit"] = *m.speed_limit;
+  // JSON is YAML: the cell as summary.json holds it reads as the `cell:` keys.
+  if (m.cell) root["cell"] = YAML::Load(*m.cell);
   return root;
 }
 
@@ -75,7 +77,7 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
   YAML::Node root = planned_node(m);
   for (const auto& a : assignments) detail::apply_override(root, a);
   const Reader r("--set");
-  r.only_keys(root, "", {"arm", "limits", "speed_limit"});
+  r.only_keys(root, "", {"arm", "limits", "speed_limit", "cell"});
   r.only_keys(root["arm"], "arm",
               {"l1", "l2", "lc1", "lc2", "m1", "m2", "ma", "mb", "I1", "I2", "g"});
   r.only_keys(root["limits"], "limits", {"velocity", "acceleration", "torque", "position"});
@@ -105,6 +107,7 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
   if (lim["torque"]) c.limits.torque = r.vec2(lim["torque"], "limits.torque");
   if (lim["position"]) c.limits.position = detail::read_position_limits(r, lim["position"]);
   if (root["speed_limit"]) c.speed_limit = r.number(root["speed_limit"], "speed_limit");
+  if (root["cell"]) c.cell = detail::read_cell(r, root["cell"]);
   validate(c.arm);
   validate(c.limits);
   if (c.speed_limit && !(*c.speed_limit > 0.0))
@@ -114,13 +117,17 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
   if (std::ifstream in(m.dir / pf::kTrajectory.name); in) {
     std::string header;
     std::getline(in, header);
-    if (header == pf::kProgramTrajectory.header)
+    if (header == pf::kProgramTrajectory.header || header == pf::kProgramCellTrajectory.header)
       throw InputError(fmt::format(
           "'{}' is the plan of a program (moves:, a payload per move): twolink check re-plays "
           "one arm and does not check programs",
           m.dir.string()));
   }
-  const CsvColumns t = read_csv_columns(m.dir / pf::kTrajectory.name, pf::kTrajectory.header);
+  const CsvColumns t = read_csv_columns(m.dir / pf::kTrajectory.name,
+                                        pf::trajectory_file(false, m.cell.has_value()).header);
+  const bool obstacles = c.cell && !c.cell->obstacles.empty();
+  double arc = 0.0;  // [m] the tip's path length over the samples so far
+  Vec2 last_tip = Vec2::Zero();
   c.samples = t.rows();
   c.max_torque_at.assign(c.payloads.size(), Vec2::Zero());
   std::array<Vec2, 2> range{Vec2::Constant(1e300), Vec2::Constant(-1e300)};
@@ -138,6 +145,15 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
       c.max_torque = c.max_torque.cwiseMax(c.max_torque_at[e]);
     }
     c.max_tip_speed = std::max(c.max_tip_speed, tip_velocity(c.arm, phi, dphi).norm());
+    if (obstacles) {
+      const Vec2 tip = forward_kinematics(c.arm, phi);
+      if (i > 0) arc += (tip - last_tip).norm();
+      last_tip = tip;
+      const double time = t.col("t")[i];
+      const Clearance near = clearance(c.arm, *c.cell, phi, time);
+      if (!c.min_clearance || near.distance < c.min_clearance->distance)
+        c.min_clearance = MinClearance{near.distance, near.obstacle, near.body, time, arc};
+    }
     range[0] = range[0].cwiseMin(phi);
     range[1] = range[1].cwiseMax(phi);
   }
@@ -162,6 +178,14 @@ PlanCheck check_plan(const PlannedMotion& m, const Overrides& assignments) {
       c.limits_ok = false;
       c.exceeded.push_back("tip speed (" + percent(*c.tip_speed_ratio) + ")");
     }
+  }
+  if (c.min_clearance && c.min_clearance->distance < c.cell->clearance) {
+    const MinClearance& mc = *c.min_clearance;
+    c.limits_ok = false;
+    c.exceeded.push_back(
+        fmt::format("cell.clearance {} m ({} comes {:.4g} m from obstacle '{}' at t = {:.4f} s)",
+                    c.cell->clearance, body_name(mc.body), mc.distance,
+                    c.cell->obstacles[mc.obstacle].name, mc.t));
   }
   if (c.limits.position) {
     c.position_range =
@@ -209,6 +233,11 @@ std::string plan_check_report(const PlannedMotion& m, const PlanCheck& c) {
   if (c.speed_limit)
     s += fmt::format("  tip speed     {:.4f} / {:.4f} m/s ({})\n", c.max_tip_speed, *c.speed_limit,
                      percent(*c.tip_speed_ratio));
+  if (c.min_clearance)
+    s += fmt::format("  clearance     {:.4f} m (cell.clearance {} m): {} to obstacle '{}' at t = "
+                     "{:.4f} s\n",
+                     c.min_clearance->distance, c.cell->clearance, body_name(c.min_clearance->body),
+                     c.cell->obstacles[c.min_clearance->obstacle].name, c.min_clearance->t);
   if (c.limits_ok) return s + "  limits hold\n";
   s += "  limits exceeded:";
   for (const auto& e : c.exceeded) s += " " + e + (&e == &c.exceeded.back() ? "" : ",");
@@ -249,6 +278,15 @@ std::string plan_check_json(const PlannedMotion& m, const PlanCheck& c) {
   } else {
     f.erase("torque_ratio");
     f.erase("torque_limits_ok");
+  }
+  if (c.min_clearance) {
+    const MinClearance& mc = *c.min_clearance;
+    f["min_clearance"] = {{"distance", mc.distance},
+                          {"obstacle", c.cell->obstacles[mc.obstacle].name},
+                          {"body", std::string(body_name(mc.body))},
+                          {"t", mc.t},
+                          {"s", mc.s}};
+    s["cell"]["clearance"] = c.cell->clearance;
   }
   f["limits_ok"] = c.limits_ok;
   const ArmParams& a = c.arm;

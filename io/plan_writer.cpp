@@ -75,13 +75,12 @@ void add_task_checks(json& s, json& final_, const Result& r) {
     s["cell"]["tool_radius"] = cell.tool();
     s["cell"]["obstacles"] = cell_obstacles_json(cell);
     const auto& c = r.min_clearance;
-    final_["min_clearance"] =
-        c ? json{{"distance", c->distance},
-                 {"obstacle", cell.obstacles[c->obstacle].name},
-                 {"body", std::string(body_name(c->body))},
-                 {"t", c->t},
-                 {"s", c->s}}
-          : json(nullptr);
+    final_["min_clearance"] = c ? json{{"distance", c->distance},
+                                       {"obstacle", cell.obstacles[c->obstacle].name},
+                                       {"body", std::string(body_name(c->body))},
+                                       {"t", c->t},
+                                       {"s", c->s}}
+                                : json(nullptr);
   }
   if (!r.elbow_choice.empty()) s["elbow_choice"] = r.elbow_choice;
   if (in.limits.position) {

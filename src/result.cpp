@@ -242,8 +242,9 @@ std::vector<Sample> sample(const Result& result, double rate) {
   const MethodEntry* entry = result.problem.profile ? &method_entry(result.method) : nullptr;
   JointState s;
   // With obstacles, the least distance to them at each sample.
-  const Cell* cell =
-      result.problem.cell && !result.problem.cell->obstacles.empty() ? &*result.problem.cell : nullptr;
+  const Cell* cell = result.problem.cell && !result.problem.cell->obstacles.empty()
+                         ? &*result.problem.cell
+                         : nullptr;
   for (double t : times) {
     result.at_time(t, s);
     Sample q{};

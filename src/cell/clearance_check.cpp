@@ -157,7 +157,7 @@ void check_knot_clearance(const Problem& problem) {
     if (k > 0) s += (problem.knots[k] - problem.knots[k - 1]).norm();
     const Clearance c = clearance(problem.arm, *cell, angles[k], 0.0, ObstacleSet::static_only);
     if (c.distance >= cell->clearance - kClearanceTolerance) continue;
-    throw ClearanceError(too_close(*cell, c) + " at knot " + std::to_string(k + 1) + ", " +
+    throw ClearanceError(too_close(*cell, c) + ", at knot " + std::to_string(k + 1) + ", " +
                          tip_text(problem.knots[k]) + ", arc length s = " + num(s) +
                          " m along the knots, on the " + branch(problem.elbow));
   }
@@ -183,7 +183,7 @@ void check_path_clearance(const Result& path) {
     JointState state;
     path.motion.at_time(m.t, state);
     throw ClearanceError(
-        too_close(*cell, m.clearance) + " on the joint path at " +
+        too_close(*cell, m.clearance) + ", on the joint path at " +
         tip_text(forward_kinematics(path.problem.arm, state.phi)) +
         ", arc length s = " + num(tip_arc_length(path.problem.arm, path.motion, m.t)) +
         " m, on the " + branch(path.problem.elbow));
@@ -213,7 +213,7 @@ void finish_clearance(Result& result) {
   const double keep = cell->clearance - kClearanceTolerance;
   if (fixed.found && fixed.at.clearance.distance < keep)
     throw ClearanceError(
-        too_close(*cell, fixed.at.clearance) + " at " + tip_text(tip_at(fixed.at.t)) +
+        too_close(*cell, fixed.at.clearance) + ", at " + tip_text(tip_at(fixed.at.t)) +
         ", arc length s = " + num(tip_arc_length(arm, result.motion, fixed.at.t)) +
         " m, t = " + num(fixed.at.t) + " s, on the " + branch(result.problem.elbow));
   if (moving.found && moving.at.clearance.distance < keep)

@@ -29,10 +29,16 @@ struct PlanCheck {
   bool position_ok = true;
   bool limits_ok = true;
   std::vector<std::string> exceeded;  // "torque of joint 2 (122.0 %)"
+  /// With a cell (as planned, with the --set changes): its obstacles and the least
+  /// distance over the samples.
+  std::optional<Cell> cell;
+  std::optional<MinClearance> min_clearance;
 };
 
 /// Re-evaluates the plan of `motion` with `assignments` (`KEY=VALUE` of arm.*,
-/// limits.* and speed_limit, as for `plan --set`). Throws InputError naming the key.
+/// limits.*, speed_limit and, for a plan with a cell, cell.*, as for `plan --set`).
+/// A clearance not kept at a sample is a limit exceeded. Throws InputError naming
+/// the key.
 PlanCheck check_plan(const PlannedMotion& motion, const Overrides& assignments);
 
 /// The terminal report (percentages of each limit).

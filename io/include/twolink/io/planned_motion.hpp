@@ -24,7 +24,10 @@ struct PlannedMotion {
   JointLimits limits;                 // as planned (torque, jerk, position when given)
   std::optional<double> speed_limit;  // [m/s]
   std::optional<std::array<double, 2>> payload_range;  // [kg] arm.mb range, when planned so
-  double duration = 0.0;                               // [s]
+  /// summary.json's "cell" (the `cell:` keys as planned), as JSON text; nullopt
+  /// for a plan without a cell.
+  std::optional<std::string> cell;
+  double duration = 0.0;  // [s]
   JointConventions joints;
   std::vector<TrajectoryPoint> points;  // model frame
 
