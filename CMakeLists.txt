@@ -231,6 +231,7 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
     io/figures.cpp
     io/figures_speed_fit.cpp
     io/figures_motion.cpp
+    io/figures_cell.cpp
     io/paper_report.cpp
     io/figure_data.cpp
     io/viewer.cpp

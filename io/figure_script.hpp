@@ -101,6 +101,16 @@ Figure tip_speed_figure(const PlanFolder& p);
 /// The speed fit (a paper plan with a profile only).
 Figure iterations_figure(const PlanFolder& p);
 Figure norm_figure(const PlanFolder& p, bool error);
+/// With a cell (p.cell): the obstacles and the poses' capsules as data blocks of
+/// the path figure, and the plot lines that draw them ("" without a cell).
+std::string cell_path_blocks(Data& d, const PlanFolder& p, const std::vector<std::size_t>& poses);
+/// With obstacles: their outlines in every frame of the animation (a moving one
+/// where it is at each frame's time) and the plot line, taking the frame from
+/// gnuplot's `i` ("" without obstacles).
+std::string cell_animation_block(Data& d, const PlanFolder& p,
+                                 const std::vector<double>& frame_times);
+/// The clearance against time (a plan with obstacles only).
+Figure clearance_figure(const PlanFolder& p);
 /// The profile breakpoints at their final times, for the speed figures.
 void profile_blocks(Data& d, const PlanFolder& p, double top, double t_span);
 

@@ -97,6 +97,9 @@ Figure path_figure(const PlanFolder& p) {
   }
   d.begin("shoulder", "y z");
   d.row({0.0, 0.0});
+  std::vector<std::size_t> pose_rows;
+  for (int k : pose_knots) pose_rows.push_back(static_cast<std::size_t>(k - 1));
+  const std::string cell_lines = cell_path_blocks(d, p, pose_rows);
 
   const double m = 1.06 * reach;
   std::string b = title("Tip path in the y-z plane", p.initial ? "Fig. 2" : "", p);
@@ -113,6 +116,7 @@ Figure path_figure(const PlanFolder& p) {
   else
     b += "  '' index '[final]' using 1:2 with lines ls 5 lw 2.5 title " +
          q("tip path, " + p.final_name()) + ", \\\n";
+  b += cell_lines;
   b += "  '' index '[knots]' using 1:2 with points ls 14 title \"knots\", \\\n"
        "  '' index '[arms]' using (0):(0):1:2 with vectors nohead ls 1 lw 1.5 title " +
        q("upper arm (poses at t_i)") +
@@ -322,6 +326,7 @@ std::vector<Figure> plan_figures(const PlanFolder& p) {
   }
   figs.push_back(torques_figure(p));
   figs.push_back(jerks_figure(p));
+  if (p.cell && !p.cell->obstacles.empty()) figs.push_back(clearance_figure(p));
   return figs;
 }
 

@@ -44,6 +44,7 @@ Animation animation(const PlanFolder& p) {
     zmax = std::max(zmax, z);
   };
   std::size_t frames = 0;
+  std::vector<double> frame_times;
   std::size_t j = 0;
   for (std::size_t k = 0;; ++k) {
     // The last frame is tf itself, at least half a frame after the one before.
@@ -60,10 +61,12 @@ Animation animation(const PlanFolder& p) {
     extend(ye, ze);
     extend(yt, zt);
     a.data.row({tk, ye, ze, yt, zt, v});
+    frame_times.push_back(tk);
     ++frames;
     if (end) break;
   }
 
+  const std::string obstacles = cell_animation_block(a.data, p, frame_times);
   const double pad = 0.12 * (p.l1 + p.l2);
   ymin -= pad;
   ymax += pad;
@@ -93,6 +96,7 @@ Animation animation(const PlanFolder& p) {
       "unset table\n"
       "do for [i=0:{}] {{\n"
       "plot $path using 1:2 with lines lc rgb \"#cfb2e0\" lw 5 title \"path\", \\\n"
+      "{}"
       "  $knots using 1:2 with points pt 7 ps 0.4 lc rgb \"#9a9a9a\" notitle, \\\n"
       "  $frames every ::0::i using 4:5 with lines lc rgb \"#6a1b9a\" lw 2 title \"tip trace\", "
       "\\\n"
@@ -112,7 +116,8 @@ Animation animation(const PlanFolder& p) {
       kGifDelay, width, height, num(ymin), num(ymax), num(zmin), num(zmax),
       q(speedup > 1.0 ? fmt::format("The arm following the plan ({}x real time)", num(speedup))
                       : std::string("The arm following the plan (real time)")),
-      frames - 1, num(ymin + 0.03 * (ymax - ymin)), num(zmin + 0.05 * (zmax - zmin)), fixed(tf, 1));
+      frames - 1, obstacles, num(ymin + 0.03 * (ymax - ymin)), num(zmin + 0.05 * (zmax - zmin)),
+      fixed(tf, 1));
   a.script = s;
   return a;
 }

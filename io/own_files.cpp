@@ -34,7 +34,7 @@ bool is_figure_file(const std::string& name) {
   const std::string ext = name.substr(dot);
   if (stem == kAnimation) return ext == ".gif" || ext == ".gp" || ext == ".dat";
   const bool figure =
-      stem == kPaperComparisonFigure ||
+      stem == kPaperComparisonFigure || stem == kClearanceFigure ||
       std::find(kPlanFigures.begin(), kPlanFigures.end(), stem) != kPlanFigures.end();
   return figure && (ext == ".png" || ext == ".svg" || ext == ".gp" || ext == ".dat");
 }

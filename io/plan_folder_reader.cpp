@@ -1,5 +1,7 @@
 #include <twolink/io/plan_folder_reader.hpp>
 
+#include "config_reader.hpp"
+
 #include <twolink/io/atomic_dir.hpp>
 #include <twolink/io/plan_folder.hpp>
 
@@ -160,6 +162,11 @@ PlanFolder read_plan_folder(const fs::path& dir) {
     }
   }
   p.knots = table(dir, pf::kKnots);
+  if (summary.has("/cell") && summary.at("/cell").is_object()) {
+    // JSON is YAML: the cell as summary.json holds it reads as the `cell:` keys.
+    const detail::Reader r(summary.file + " /cell");
+    p.cell = detail::read_cell(r, YAML::Load(summary.at("/cell").dump()));
+  }
   if (lists(files, pf::kInitialTrajectory)) p.initial = table(dir, pf::kInitialTrajectory);
   if (lists(files, pf::kIterations)) p.iterations = table(dir, pf::kIterations);
   if (lists(files, pf::kIterationKnots)) p.iteration_knots = table(dir, pf::kIterationKnots);

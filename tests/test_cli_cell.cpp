@@ -93,3 +93,22 @@ TEST_F(Cli, CheckTakesCellKeys) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Cli, CellFiguresDrawTheObstaclesAndTheClearance) {
+  if (!fs::exists("/usr/bin/gnuplot")) GTEST_SKIP() << "no gnuplot";
+  const Result r = plan(example(), {"--plot"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path figures = out() / "figures";
+  for (const char* f : {"clearance.png", "clearance.svg", "path.png", "motion.gif"})
+    EXPECT_TRUE(fs::exists(figures / f)) << f;
+  const std::string path = read_text(figures / "path.dat");
+  EXPECT_TRUE(contains(path, "# [obstacles]")) << path.substr(0, 200);
+  EXPECT_TRUE(contains(path, "# [capsules]"));
+  EXPECT_TRUE(contains(read_text(figures / "path.gp"), "link capsules"));
+  EXPECT_TRUE(contains(read_text(figures / "clearance.gp"), "cell.clearance = 0.01 m"));
+  EXPECT_TRUE(contains(read_text(figures / "motion.dat"), "# [obstacles]"));
+}
+
+}  // namespace

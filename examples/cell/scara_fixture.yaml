@@ -14,5 +14,5 @@ cell:
   clearance: 0.01              # [m] least distance kept from every obstacle
   obstacles:
     - {name: fixture, circle: {center: [0.17, -0.2], radius: 0.05}}
-    - {name: wall, polygon: [[0.68, -0.4], [0.72, -0.4], [0.72, 0.4], [0.68, 0.4]]}
+    - {name: wall, polygon: [[0.56, -0.2], [0.6, -0.2], [0.6, 0.2], [0.56, 0.2]]}
 output: {rate: 200}

@@ -38,6 +38,8 @@ inline constexpr std::array<std::string_view, 10> kPlanFigures = {
 inline constexpr std::array<std::string_view, 3> kProfileOnlyFigures = {
     "speed_fit_iterations", "error_norm", "lambda_norm"};
 inline constexpr std::string_view kAnimation = "motion";  // motion.gif
+/// The figure of a plan with a cell that has obstacles: the clearance against time.
+inline constexpr std::string_view kClearanceFigure = "clearance";
 
 struct PlotResult {
   std::vector<std::string> files;     // written, relative to the folder plotted

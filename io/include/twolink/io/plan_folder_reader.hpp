@@ -6,6 +6,8 @@
 
 #include <twolink/io/csv.hpp>
 
+#include <twolink/cell.hpp>
+
 #include <array>
 #include <filesystem>
 #include <optional>
@@ -49,6 +51,8 @@ struct PlanFolder {
   int best_iteration = -1;  // -1 without a speed fit
 
   bool has_speed_fit() const { return best_iteration >= 0; }
+  /// summary.json's "cell" (the `cell:` keys as planned); nullopt without a cell.
+  std::optional<Cell> cell;
   std::string final_label = "final";  // plan.json final_label: the name of the plan's curve
   /// A program's moves (summary.json `moves`): motion from t_start to t_end [s],
   /// then the dwell [s]; empty for a single move.
