@@ -5,6 +5,7 @@
 #   docs/paper-61/figures/*.png, motion.gif
 #   docs/paper-121/figures/*.png
 #   docs/optimal-61/figures/*.png         the time-optimal method on the same example
+#   docs/cell/path.png, clearance.png     the SCARA beside a fixture (README "The cell")
 #   docs/figures/viewer_paper_61.png      the viewer of paper-61 at t = 20 s (needs
 #                                         chromium, chromium-driver, python3-selenium)
 # (PNG and one GIF only: the SVGs, scripts and data stay out of the repository;
@@ -34,4 +35,8 @@ cp "$tmp/paper/report.md" "$here/report.md"
 /usr/bin/python3 "$here/../tools/viewer_screenshot.py" "$tmp/paper/paper-61/viewer.html" \
   "$here/figures/viewer_paper_61.png" --time 20 --size 1400x900 >/dev/null ||
   echo "docs/figures/viewer_paper_61.png not drawn (see above)" >&2
+# The cell (README "The cell"): the SCARA beside a fixture.
+"$build/twolink" plan "$here/../examples/cell/scara_fixture.yaml" -o "$tmp/cell" --plot >/dev/null
+mkdir -p "$here/cell"
+cp "$tmp/cell/figures/path.png" "$tmp/cell/figures/clearance.png" "$here/cell/"
 echo "wrote $here/report.md and its figures"
