@@ -22,7 +22,8 @@ endif()
 # and examples run from there with PYTHONPATH=BUILD/python.
 set(TWOLINK_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/twolink)
 pybind11_add_module(twolink_python MODULE twolink_module.cpp bind_problem.cpp bind_io.cpp bind_result.cpp
-                     bind_result_pieces.cpp bind_arm.cpp bind_task.cpp bind_program.cpp)
+                     bind_result_pieces.cpp bind_arm.cpp bind_task.cpp bind_program.cpp
+                     bind_cell.cpp)
 set_target_properties(twolink_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(twolink_python PROPERTIES
   OUTPUT_NAME _twolink

@@ -111,5 +111,6 @@ void bind_arm(py::module_& m);
 void bind_planning(py::module_& m);
 // Move, Program, Result.moves, Config.program and plan(program) (bind_program.cpp), last.
 void bind_program(py::module_& m);
+void bind_cell(py::module_& m);
 
 }  // namespace twolink::python

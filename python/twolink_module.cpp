@@ -22,4 +22,5 @@ PYBIND11_MODULE(_twolink, m) {
   twolink::python::bind_arm(m);
   twolink::python::bind_planning(m);
   twolink::python::bind_program(m);
+  twolink::python::bind_cell(m);
 }

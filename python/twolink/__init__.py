@@ -21,6 +21,8 @@ import os as _os
 from ._twolink import (  # noqa: F401
     __version__,
     ArmParams,
+    Body,
+    Cell,
     Config,
     Elbow,
     GeometricPath,
@@ -33,8 +35,10 @@ from ._twolink import (  # noqa: F401
     Maxima,
     Method,
     MethodOptions,
+    MinClearance,
     Move,
     MoveRecord,
+    Obstacle,
     OptimalOptions,
     OutputOptions,
     PaperOptions,
@@ -51,6 +55,7 @@ from ._twolink import (  # noqa: F401
     Status,
     StatusCode,
     TimeLaw,
+    clearance,
     forward_dynamics,
     inverse_dynamics,
     joint_trajectory_points_check,
@@ -68,12 +73,12 @@ from ._twolink import (  # noqa: F401
 from ._twolink import _load_config_file
 
 __all__ = [
-    "ArmParams", "Config", "Elbow", "GeometricPath", "InputError", "JointLimits", "JointState",
+    "ArmParams", "Body", "Cell", "Config", "Elbow", "GeometricPath", "InputError", "JointLimits", "JointState",
     "KnotSpeedError", "LimitChecks", "LimitKind", "LinearScalingVariant", "Maxima", "Method",
-    "MethodOptions", "Move", "MoveRecord", "OptimalOptions", "OutputOptions", "PaperOptions",
+    "MethodOptions", "MinClearance", "Move", "Obstacle", "MoveRecord", "OptimalOptions", "OutputOptions", "PaperOptions",
     "PointBound", "Problem", "Program", "Result", "SpeedFitIteration", "SpeedFitOptions",
     "SpeedFitResult", "SpeedProfile", "StartState", "Status", "StatusCode", "TimeLaw",
-    "forward_dynamics", "inverse_dynamics",
+    "clearance", "forward_dynamics", "inverse_dynamics",
     "joint_trajectory_points_check", "load_config", "mass_matrix", "methods", "paper_arm",
     "paper_example", "paper_example_yaml", "paper_limits", "paper_problem", "parse_config", "plan",
     "plan_many", "sweep", "__version__",

@@ -99,6 +99,45 @@ class StartState:
     def __init__(self, phi: Vec2Like, dphi: Vec2Like) -> None: ...
     def copy(self) -> StartState: ...
 
+class Body(enum.Enum):
+    link1 = ...
+    link2 = ...
+    tool = ...
+
+class Obstacle:
+    name: str
+    kind: str  # 'circle' or 'polygon'
+    center: Optional[np.ndarray]  # [m] a circle's
+    radius: Optional[float]       # [m] a circle's
+    points: Optional[Array]       # (N, 2) [m] a polygon's
+    moves: bool
+    @staticmethod
+    def circle(name: str, center: Vec2Like, radius: float, velocity: Optional[Vec2Like] = ...,
+               waypoints: Optional[Sequence[Sequence[float]]] = ...) -> Obstacle: ...
+    @staticmethod
+    def polygon(name: str, points: npt.ArrayLike, velocity: Optional[Vec2Like] = ...,
+                waypoints: Optional[Sequence[Sequence[float]]] = ...) -> Obstacle: ...
+    def offset_at(self, t: float) -> np.ndarray: ...
+    def copy(self) -> Obstacle: ...
+
+class Cell:
+    link_radius: np.ndarray       # [m] link 1, link 2
+    tool_radius: Optional[float]  # [m] None: link_radius[1]
+    clearance: float              # [m]
+    obstacles: List[Obstacle]     # assign a whole list (a copy is returned)
+    def __init__(self) -> None: ...
+    def tool(self) -> float: ...
+    def copy(self) -> Cell: ...
+
+class MinClearance:
+    distance: float  # [m]
+    obstacle: int    # index into problem.cell.obstacles
+    body: Body
+    t: float         # [s]
+    s: float         # [m] tip arc length
+
+def clearance(arm: ArmParams, cell: Cell, phi: Vec2Like, t: float = ...) -> Tuple[float, str, Body]: ...
+
 class Problem:
     arm: ArmParams
     elbow: Elbow
@@ -115,6 +154,7 @@ class Problem:
     start_acceleration: Optional[float]         # [m/s^2]
     end_acceleration: Optional[float]           # [m/s^2]
     start_state: Optional[StartState]
+    cell: Optional[Cell]
     @overload
     def __init__(self) -> None: ...
     @overload
@@ -288,6 +328,8 @@ class Result:
     status: Status
     problem: Problem
     moves: List[MoveRecord]  # a program's moves; empty for a single move
+    min_clearance: Optional[MinClearance]  # with obstacles
+    elbow_choice: str
     def simulate(self, *, arm: Union[Dict[str, float], ArmParams, None] = ..., rate: float = ...,
                  bandwidth: float = ..., kp: Sequence[float] = ..., kd: Sequence[float] = ...,
                  feedforward: bool = ..., encoder_resolution: float = ...) -> Dict[str, Any]: ...
