@@ -1,5 +1,7 @@
 #include <twolink/io/plan_folder_reader.hpp>
 
+#include "config_reader.hpp"
+
 #include <twolink/io/atomic_dir.hpp>
 #include <twolink/io/plan_folder.hpp>
 
@@ -147,7 +149,9 @@ PlanFolder read_plan_folder(const fs::path& dir) {
     throw InputError(fmt::format("'{}': plan.json is of method {}, summary.json of method {}", name,
                                  plan.string("/method"), method_name));
   if (plan.has("/final_label")) p.final_label = plan.string("/final_label");
-  p.trajectory = table(dir, summary.has("/moves") ? pf::kProgramTrajectory : pf::kTrajectory);
+  p.trajectory = table(dir, pf::trajectory_file(summary.has("/moves"),
+                                                summary.has("/final/min_clearance") &&
+                                                    !summary.is_null("/final/min_clearance")));
   if (summary.has("/moves")) {
     const json& moves = summary.at("/moves");
     if (!moves.is_array()) throw InputError(summary.file + ": /moves is not a list");
@@ -158,6 +162,11 @@ PlanFolder read_plan_folder(const fs::path& dir) {
     }
   }
   p.knots = table(dir, pf::kKnots);
+  if (summary.has("/cell") && summary.at("/cell").is_object()) {
+    // JSON is YAML: the cell as summary.json holds it reads as the `cell:` keys.
+    const detail::Reader r(summary.file + " /cell");
+    p.cell = detail::read_cell(r, YAML::Load(summary.at("/cell").dump()));
+  }
   if (lists(files, pf::kInitialTrajectory)) p.initial = table(dir, pf::kInitialTrajectory);
   if (lists(files, pf::kIterations)) p.iterations = table(dir, pf::kIterations);
   if (lists(files, pf::kIterationKnots)) p.iteration_knots = table(dir, pf::kIterationKnots);
