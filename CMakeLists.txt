@@ -114,6 +114,9 @@ add_library(twolink
   src/optimal/profile_report.cpp
   src/optimal/plan_optimal.cpp
   src/optimal/entry.cpp
+  src/optimal/st_legs.cpp
+  src/optimal/st_search.cpp
+  src/optimal/st_moving.cpp
   src/result.cpp
   src/planner.cpp
   src/stop.cpp

@@ -78,9 +78,12 @@ bool plan_stop_corners(const Problem& p, const MethodOptions& options, const Met
   std::vector<Problem> pieces = detail::split_at_stop_corners(p);
   if (pieces.empty()) return false;
   std::vector<detail::JoinPart> parts;
+  double clock = p.cell_time;  // each part meets the moving obstacles at its own start
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     Result part;
+    pieces[k].cell_time = clock;
     plan_branch(pieces[k], options, entry, ws, part);
+    clock += part.duration;
     if (!part.has_motion()) {
       result = std::move(part);
       result.status.message = "part " + std::to_string(k + 1) + " of " +

@@ -195,3 +195,7 @@ endif()
 twolink_add_test(test_limit_matrix)
 twolink_add_test(test_program)
 target_link_libraries(test_program PRIVATE twolink_io nlohmann_json::nlohmann_json)
+
+twolink_add_test(test_moving_obstacles)
+# The s-t search is internal (src/optimal/st_speed.hpp); its tests make obstacles by hand.
+target_include_directories(test_moving_obstacles PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -67,6 +67,9 @@ struct Problem {
   /// velocity must point along the path, and start_speed (left at 0, or the same)
   /// follows from it (with_start_state, which the planner calls).
   std::optional<StartState> start_state;
+  /// [s] the moving obstacles' clock when this plan starts: a program's move (or
+  /// a part between stop corners) meets them at its start time on the whole timeline.
+  double cell_time = 0.0;
 
   /// Whether the motion starts or ends moving, or a start state is given.
   bool moving_ends() const {

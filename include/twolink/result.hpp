@@ -68,6 +68,13 @@ struct MoveRecord {
   double duration() const { return t_end - t_start; }  // [s]
 };
 
+/// A rest the optimal method takes to let a moving obstacle pass (cell.waits).
+struct CellWait {
+  double t_start = 0.0;  // [s] on the obstacles' clock (a program's time)
+  double t_end = 0.0;    // [s]
+  double s = 0.0;        // [m] the path parameter where the arm rests
+};
+
 class Result {
  public:
   Method method = Method::paper;
@@ -86,6 +93,11 @@ class Result {
   /// the continuous motion (never below a dense sampling's); nullopt without a
   /// geometry (plain knots: no exact path to measure against).
   std::optional<double> max_path_deviation;
+  /// The rests for moving obstacles in time order, and how much longer the plan
+  /// takes than the same plan without moving obstacles [s] (cell.delay_s);
+  /// empty and 0 without moving obstacles.
+  std::vector<CellWait> cell_waits;
+  double cell_delay = 0.0;
   /// Rounds of "plan, measure, insert knots" the geometry needed (0: none).
   int path_refinements = 0;
   /// A program's moves in time order (program.hpp); empty for a single move.

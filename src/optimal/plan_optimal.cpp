@@ -15,6 +15,7 @@
 #include "optimal/continuous_check.hpp"
 #include "optimal/path.hpp"
 #include "optimal/reachability.hpp"
+#include "optimal/st_moving.hpp"
 #include "optimal/time_law.hpp"
 #include "optimal/workspace.hpp"
 #include "stop.hpp"
@@ -97,7 +98,7 @@ EndSlopes end_slopes(const Problem& input, const std::vector<Vec2>& angles) {
 }
 
 void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalWorkspace& ws,
-                   Result& result, OptimalSolution& plan) {
+                   Result& result, OptimalSolution& plan, const MovingObstacles& moving) {
   const auto& arm = input.arm;
   check_profile_moves(input);
   const std::size_t n_knots = input.knots.size();
@@ -149,6 +150,14 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
     }
   }
 
+  // Around moving obstacles: the free law's grid and sets, a law that keeps
+  // the clearance in its place, checked between grid points as the free one.
+  std::optional<StLaw> moving_law;
+  double free_duration = 0.0;
+  if (moving) {
+    moving_law = replace_by_moving_law(*stages, ws, moving(*stages), free_duration);
+    worst = check(*stages, ws);
+  }
   build_time_law(*stages, ws, plan, result);
   for (const auto& c : ws.checks) {
     result.maxima.velocity = result.maxima.velocity.cwiseMax(c.velocity);
@@ -169,6 +178,7 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
   plan.limit_ratio = worst;
   report_profile(*stages, ws, plan, result);
   build_waypoints(*stages, ws, plan);
+  if (moving_law) add_waits(*moving_law, input.cell_time, free_duration, plan, result);
 }
 
 // A longer time limit is none: past about 290 years the steady clock's
@@ -203,6 +213,11 @@ void plan_optimal_path(const Problem& problem, Result& result) {
 
 void plan_optimal(const Problem& problem, const OptimalOptions& options, OptimalMethodWorkspace& ws,
                   Result& result) {
+  plan_optimal_with(problem, options, ws, result, {});
+}
+
+void plan_optimal_with(const Problem& problem, const OptimalOptions& options,
+                       OptimalMethodWorkspace& ws, Result& result, const MovingObstacles& moving) {
   validate(options);
   // The jerk-limited solve bounds the torque of one payload only.
   if (problem.limits.jerk && problem.limits.torque && problem.payload_range)
@@ -233,7 +248,7 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
           std::chrono::duration<double>(std::min(options.jerk.time_limit, kLongestTimeLimit)));
   try {
-    solve_optimal(problem, options, ws.optimal, result, solution);
+    solve_optimal(problem, options, ws.optimal, result, solution, moving);
     if (problem.limits.jerk)
       jerk_maxima = solve_jerk_limited(problem, options, deadline, ws.jerk, solution, result);
   } catch (const Infeasible& e) {

@@ -201,6 +201,11 @@ void join_parts(std::vector<JoinPart> parts, Problem whole, bool as_moves, Resul
   joined.knot_speed_error = joined_speed_error(parts);
   joined.max_path_deviation = deviation;
   joined.path_refinements = refinements;
+  for (const auto& part : parts) {  // already on the joined clock (Problem::cell_time)
+    joined.cell_waits.insert(joined.cell_waits.end(), part.result.cell_waits.begin(),
+                             part.result.cell_waits.end());
+    joined.cell_delay += part.result.cell_delay;
+  }
   joined.problem = std::move(whole);
   out = std::move(joined);
   out.details = JoinedDetails{};

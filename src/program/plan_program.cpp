@@ -43,9 +43,11 @@ bool same_limits(const JointLimits& a, const JointLimits& b) {
 // Plans every move on one elbow branch and joins them.
 Result plan_moves(const Program& program, const MethodOptions& options, Elbow elbow) {
   std::vector<detail::JoinPart> parts;
+  double clock = 0.0;  // [s] program time: the moving obstacles' clock
   for (std::size_t k = 0; k < program.moves.size(); ++k) {
     Problem p = program.moves[k].problem;
     p.elbow = elbow;
+    p.cell_time = clock;
     Result r;
     try {
       r = plan(p, options);
@@ -58,6 +60,7 @@ Result plan_moves(const Program& program, const MethodOptions& options, Elbow el
       r.status.message = "move " + std::to_string(k) + ": " + r.status.message;
       return r;
     }
+    clock += r.duration + program.moves[k].dwell;
     parts.push_back({std::move(r), program.moves[k].dwell});
   }
   Problem whole = program.moves.front().problem;

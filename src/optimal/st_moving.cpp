@@ -1,0 +1,61 @@
+#include "optimal/st_moving.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace twolink::detail {
+
+StLaw replace_by_moving_law(const StageConstraints& stages, OptimalWorkspace& ws,
+                            const MovingClearance& clearance, double& free_duration) {
+  const std::size_t n = stages.stages();
+  free_duration = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    free_duration += 2.0 * stages.step(i) / (std::sqrt(ws.x[i]) + std::sqrt(ws.x[i + 1]));
+  StLaw law = plan_around_moving(stages, ws, clearance);
+  ws.x = law.x;
+  for (std::size_t i = 0; i < n; ++i) ws.u[i] = (ws.x[i + 1] - ws.x[i]) / (2.0 * stages.step(i));
+  return law;
+}
+
+void add_waits(const StLaw& law, double clock, double free_duration, OptimalSolution& plan,
+               Result& result) {
+  TimeLaw& tl = plan.law;
+  std::vector<double> wait_s;  // [m] where each rest is, before the grid grows
+  for (const StWait& w : law.waits) wait_s.push_back(tl.s[w.grid]);
+  // From the last rest back, so that the grid indices of the earlier ones hold.
+  for (auto w = law.waits.rbegin(); w != law.waits.rend(); ++w) {
+    const std::size_t k = w->grid;
+    const double rest = w->t_end - w->t_start;
+    const auto at = [k](auto& v, std::size_t offset) {
+      return v.begin() + static_cast<std::ptrdiff_t>(k + offset);
+    };
+    for (std::size_t i = k + 1; i < tl.t.size(); ++i) tl.t[i] += rest;
+    tl.s.insert(at(tl.s, 1), tl.s[k]);
+    tl.t.insert(at(tl.t, 1), tl.t[k] + rest);
+    tl.sdot.insert(at(tl.sdot, 1), 0.0);
+    tl.sddot.insert(at(tl.sddot, 0), 0.0);
+    tl.sdddot.insert(at(tl.sdddot, 0), 0.0);
+    plan.arc_length.insert(at(plan.arc_length, 1), plan.arc_length[k]);
+    plan.path_speed.insert(at(plan.path_speed, 1), plan.path_speed[k]);
+    for (auto& g : plan.knot_grid)
+      if (g > k) ++g;
+    for (std::size_t i = k + 1; i < plan.waypoints.size(); ++i) plan.waypoints[i].t += rest;
+    Waypoint resting = plan.waypoints[k];
+    resting.t += rest;
+    plan.waypoints.insert(at(plan.waypoints, 1), resting);
+    for (auto& f : plan.profile_shortfalls) {
+      if (f.t_from >= w->t_start) f.t_from += rest;
+      if (f.t_to > w->t_start) f.t_to += rest;
+    }
+  }
+  for (std::size_t k = 0; k < result.knot_times.size(); ++k)
+    result.knot_times[k] = tl.t[plan.knot_grid[k]];
+  result.duration = tl.t.back();
+  result.cell_waits.clear();
+  for (std::size_t k = 0; k < law.waits.size(); ++k)
+    result.cell_waits.push_back(
+        {law.waits[k].t_start + clock, law.waits[k].t_end + clock, wait_s[k]});
+  result.cell_delay = std::max(0.0, result.duration - free_duration);
+}
+
+}  // namespace twolink::detail
