@@ -199,3 +199,6 @@ target_link_libraries(test_program PRIVATE twolink_io nlohmann_json::nlohmann_js
 twolink_add_test(test_moving_obstacles)
 # The s-t search is internal (src/optimal/st_speed.hpp); its tests make obstacles by hand.
 target_include_directories(test_moving_obstacles PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+twolink_add_test(test_cell)
+target_link_libraries(test_cell PRIVATE twolink_io)

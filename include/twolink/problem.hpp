@@ -6,6 +6,7 @@
 #pragma once
 
 #include <twolink/arm.hpp>
+#include <twolink/cell.hpp>
 #include <twolink/geometric_path.hpp>
 #include <twolink/limits.hpp>
 #include <twolink/profile.hpp>
@@ -70,6 +71,8 @@ struct Problem {
   /// [s] the moving obstacles' clock when this plan starts: a program's move (or
   /// a part between stop corners) meets them at its start time on the whole timeline.
   double cell_time = 0.0;
+  /// The obstacles around the arm and the arm's body radii (empty: no cell key).
+  std::optional<Cell> cell;
 
   /// Whether the motion starts or ends moving, or a start state is given.
   bool moving_ends() const {
