@@ -86,6 +86,20 @@ path:
 limits: {velocity: [3.0, 5.0], acceleration: [10.0, 20.0]}
 )";
 
+// The pick-and-place in its cell: a fixture below the path that the elbow
+// clears, and a part on a conveyor crossing the workspace upwards at y = 0.15 m
+// that meets the free plan's end: the arm waits for it.
+const std::string kPickPlaceCell = kPickPlace + R"(
+cell:
+  link_radius: [0.03, 0.025]
+  tool_radius: 0.04
+  clearance: 0.01
+  obstacles:
+    - {name: fixture, circle: {center: [0.45, -0.30], radius: 0.04}}
+    - {name: part, circle: {center: [0.15, -0.05], radius: 0.03},
+       motion: {waypoints: [[0.0, 0.0, 0.0], [2.0, 0.0, 1.0]]}}
+)";
+
 void run(benchmark::State& state, const std::string& yaml, const io::Overrides& overrides = {}) {
   const io::Config config = io::parse_config(yaml, "benchmark", ".", overrides);
   const Result result = bench::plan_repeatedly(state, config.problem, config.method);
@@ -97,12 +111,19 @@ void BM_PickPlaceOptimal(benchmark::State& state) { run(state, kPickPlace); }
 void BM_PickPlaceJerk(benchmark::State& state) {
   run(state, kPickPlace, {"limits.jerk=[500, 800]"});
 }
+void BM_PickPlaceCell(benchmark::State& state) {
+  const io::Config config = io::parse_config(kPickPlaceCell, "benchmark");
+  const Result result = bench::plan_repeatedly(state, config.problem, config.method);
+  state.counters["delay_s"] = result.cell_delay;
+  state.counters["waits"] = static_cast<double>(result.cell_waits.size());
+}
 void BM_RectangleOptimal(benchmark::State& state) { run(state, kRectangle); }
 void BM_LiftOptimal(benchmark::State& state) { run(state, kLift); }
 void BM_CircleOptimal(benchmark::State& state) { run(state, kCircle); }
 
 BENCHMARK(BM_PickPlaceOptimal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PickPlaceJerk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PickPlaceCell)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RectangleOptimal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LiftOptimal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CircleOptimal)->Unit(benchmark::kMillisecond);

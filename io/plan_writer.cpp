@@ -7,6 +7,7 @@
 
 #include "report_json.hpp"
 
+#include <twolink/cell.hpp>
 #include <twolink/path.hpp>
 #include <twolink/version.hpp>
 
@@ -139,6 +140,13 @@ std::string summary_json(const Result& r, const MethodReport& report,
   detail::merge(final_, report.final);
   add_task_checks(s, final_, r);
   s["final"] = final_;
+  if (in.cell && in.cell->has_moving()) {  // the rests for moving obstacles, program time
+    json waits = json::array();
+    for (const CellWait& w : r.cell_waits)
+      waits.push_back({{"t_start", w.t_start}, {"t_end", w.t_end}, {"s", w.s}});
+    s["cell"]["waits"] = std::move(waits);
+    s["cell"]["delay_s"] = r.cell_delay;
+  }
   s["output"] = {{"rate", rate}, {"samples", samples.size()}};
   add_ros(s, ros ? *ros : select_points(r, {}), joints);
   if (!r.moves.empty()) s["moves"] = moves_json(r);

@@ -67,6 +67,11 @@ if(TWOLINK_BUILD_APP)
   target_compile_definitions(test_cli PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
   add_dependencies(test_cli twolink_cli)
 
+  twolink_add_test(test_moving_obstacles_cell)
+  target_link_libraries(test_moving_obstacles_cell PRIVATE twolink_io nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_moving_obstacles_cell PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")
+  add_dependencies(test_moving_obstacles_cell twolink_cli)
+
   twolink_add_test(test_work_paths)
   target_link_libraries(test_work_paths PRIVATE twolink_io nlohmann_json::nlohmann_json)
   target_compile_definitions(test_work_paths PRIVATE TWOLINK_CLI="$<TARGET_FILE:twolink_cli>")

@@ -14,7 +14,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -227,8 +226,10 @@ TEST(MovingObstacles, NeverSlowerThanABruteForceOnAFineGrid) {
       continue;
     }
     ASSERT_TRUE(brute.has_value()) << "case " << k;
-    std::printf("DEBUG case %zu planner %.4f brute %.4f free %.4f bound %.4f\n", k, r.duration,
-                *brute, free.duration, wait_at_start_bound(free, discs));
+    ::testing::Test::RecordProperty("case" + std::to_string(k) + "_planner_s",
+                                    std::to_string(r.duration));
+    ::testing::Test::RecordProperty("case" + std::to_string(k) + "_brute_force_s",
+                                    std::to_string(*brute));
     EXPECT_LE(r.duration, *brute + kBruteForceSlack) << "case " << k;
     EXPECT_GE(least_distance(r, discs), kRequired) << "case " << k;
   }

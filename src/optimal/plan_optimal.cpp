@@ -155,8 +155,9 @@ void solve_optimal(const Problem& input, const OptimalOptions& options, OptimalW
   std::optional<StLaw> moving_law;
   double free_duration = 0.0;
   if (moving) {
-    moving_law = replace_by_moving_law(*stages, ws, moving(*stages), free_duration);
-    worst = check(*stages, ws);
+    bool changed = false;
+    moving_law = replace_by_moving_law(*stages, ws, moving(*stages), free_duration, changed);
+    if (changed) worst = check(*stages, ws);
   }
   build_time_law(*stages, ws, plan, result);
   for (const auto& c : ws.checks) {
@@ -213,12 +214,18 @@ void plan_optimal_path(const Problem& problem, Result& result) {
 
 void plan_optimal(const Problem& problem, const OptimalOptions& options, OptimalMethodWorkspace& ws,
                   Result& result) {
-  plan_optimal_with(problem, options, ws, result, {});
+  plan_optimal_with(problem, options, ws, result, cell_moving_obstacles(problem));
 }
 
 void plan_optimal_with(const Problem& problem, const OptimalOptions& options,
                        OptimalMethodWorkspace& ws, Result& result, const MovingObstacles& moving) {
   validate(options);
+  // The jerk-limited solve replaces the time law after the search: it would
+  // not keep the moving obstacles' clearance.
+  if (moving && problem.limits.jerk)
+    throw InputError(
+        "limits.jerk with moving obstacles: the jerk-limited solve of method 'optimal' does not "
+        "keep clear of them; remove limits.jerk or the obstacles' motion");
   // The jerk-limited solve bounds the torque of one payload only.
   if (problem.limits.jerk && problem.limits.torque && problem.payload_range)
     throw InputError(

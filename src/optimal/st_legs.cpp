@@ -136,7 +136,14 @@ std::optional<Leg> LegBuilder::leg(std::size_t first, std::size_t last) {
 }
 
 double leg_s(const Leg& leg, const StageConstraints& stages, double since, std::size_t& stage) {
-  while (stage + 1 < leg.last && leg.t[stage + 1 - leg.first] <= since) ++stage;
+  // A short walk forward, or a binary search for a jump.
+  for (int k = 0; k < 4 && stage + 1 < leg.last && leg.t[stage + 1 - leg.first] <= since; ++k)
+    ++stage;
+  if (stage + 1 < leg.last && leg.t[stage + 1 - leg.first] <= since) {
+    const auto it = std::upper_bound(leg.t.begin() + static_cast<std::ptrdiff_t>(stage - leg.first),
+                                     leg.t.end() - 1, since);
+    stage = leg.first + static_cast<std::size_t>(it - leg.t.begin()) - 1;
+  }
   const std::size_t k = stage - leg.first;
   const double tau = std::max(0.0, since - leg.t[k]);
   const double s0 = stages.grid(stage).s;
@@ -146,8 +153,6 @@ double leg_s(const Leg& leg, const StageConstraints& stages, double since, std::
 
 std::optional<StHit> check_leg(const Leg& leg, const StageConstraints& stages, double depart,
                                const MovingClearance& c) {
-  // How fast the distance may change along the leg [m/s].
-  const double rate = c.rate_t + c.rate_s * leg.top_speed;
   const double end = leg.duration();
   std::size_t stage = leg.first;
   double since = 0.0;
@@ -157,8 +162,31 @@ std::optional<StHit> check_leg(const Leg& leg, const StageConstraints& stages, d
     const double gap = d.distance - c.required;
     if (!(gap >= 2.0 * kStClearanceMargin)) return StHit{depart + since, s, d};
     if (since >= end) return std::nullopt;
-    // Clear (above the required distance plus the margin) until the next sample.
-    since = rate > 0.0 ? std::min(end, since + (gap - kStClearanceMargin) / rate) : end;
+    // Clear (above the required distance plus the margin) for as long as the
+    // distance cannot fall by the gap less the margin: at the obstacles' speed
+    // plus the arm's, from the largest sdot of the stages the step covers.
+    const double room = gap - kStClearanceMargin;
+    std::size_t j = stage;
+    double v = std::sqrt(std::max(leg.x[j - leg.first], leg.x[j + 1 - leg.first]));
+    double step = 0.0;
+    for (;;) {
+      const double rate = c.rate_t + c.rate_s * v;
+      step = rate > 0.0 ? room / rate : end;
+      if (j + 1 >= leg.last || leg.t[j + 1 - leg.first] >= since + step) break;
+      ++j;
+      v = std::max(v, std::sqrt(leg.x[j + 1 - leg.first]));
+    }
+    since = std::min(end, since + step);
+  }
+}
+
+double blocked_until(double s, double t, const MovingClearance& c) {
+  const double horizon = std::isfinite(c.settle) ? std::max(0.0, c.settle) : kLongestHorizon;
+  for (;;) {
+    const double gap = c.at(s, t).distance - c.required;
+    if (gap >= 2.0 * kStClearanceMargin) return t;
+    if (t >= horizon || !(c.rate_t > 0.0)) return kInf;
+    t = std::min(horizon, t + std::max((2.0 * kStClearanceMargin - gap) / c.rate_t, kWindowStep));
   }
 }
 
@@ -198,8 +226,10 @@ double arm_rate_s(const StageConstraints& stages) {
   const ArmParams& arm = stages.problem().arm;
   double rate = 0.0;
   for (std::size_t k = 0; k <= stages.stages(); ++k) {
-    const Vec2& d1 = stages.grid(k).d1;
-    rate = std::max(rate, arm.l1 * std::abs(d1[0]) + arm.l2 * std::abs(d1[0] + d1[1]));
+    // Link 2's points move affinely in their distance from the elbow, so the
+    // fastest point of the arm is the elbow or the tip.
+    const PathPoint& p = stages.grid(k);
+    rate = std::max({rate, arm.l1 * std::abs(p.d1[0]), p.w});
   }
   return kBetweenPoints * rate;
 }

@@ -70,6 +70,11 @@ std::optional<StHit> check_leg(const Leg& leg, const StageConstraints& stages, d
 /// the search at stage `*stage` (advanced; the walk is forward only).
 double leg_s(const Leg& leg, const StageConstraints& stages, double since, std::size_t& stage);
 
+/// The first time from t [s] at which the arm at rest at path parameter s is
+/// clear of the obstacles by twice the margin again (as a check asks of every
+/// sample); infinity when it is still too close once nothing moves.
+double blocked_until(double s, double t, const MovingClearance& c);
+
 /// The windows in which the arm may rest at path parameter s: [start, end] in
 /// time order, end infinite for the last when it is clear after `settle`.
 struct Window {

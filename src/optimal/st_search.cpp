@@ -28,15 +28,26 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Stops tried along the path, evenly spaced in s (and the start): where the arm
 // may wait for an obstacle to pass.
-constexpr std::size_t kStops = 24;
-// A departure found too close is retried at least this much later, so that the
-// scan ends (a clear window of departures shorter than this may be missed).
+constexpr std::size_t kStops = 16;
+// The resolution of a departure time.
 constexpr double kDepartureStep = 1e-4;  // [s]
+// Departures are tried at least this far apart, then bisected to kDepartureStep
+// (a clear window of departures shorter than this between two departures too
+// close may be missed).
+constexpr double kDepartureScan = 5e-3;  // [s]
 // Rests shorter than this are none.
 constexpr double kShortestWait = 1e-9;  // [s]
 // Legs timed before the search settles for the best law it has found: it
 // bounds the work on inputs with many obstacles and windows.
 constexpr int kMostLegChecks = 20000;
+// The search ends when no law left can arrive this much earlier than the best found.
+constexpr double kGoodEnough = 5e-4;  // [s]
+// Samples searched after a hit for the time its point is within the margin.
+constexpr int kConflictProbes = 50;
+// Conflicts kept for the lower bounds.
+constexpr std::size_t kMostConflicts = 64;
+// Steps of kDepartureStep searched for the time an obstacle reaches the arm, for a message.
+constexpr int kMessageSteps = 10000;
 
 struct Node {
   std::size_t stop;      // index into the stops
@@ -44,6 +55,14 @@ struct Node {
   double window_end;     // [s] it may rest until then
   int parent;            // node it came from, -1 at the start
   double depart_parent;  // [s] when it left the parent
+};
+
+// A grid point and a time interval in which no law the search accepts passes
+// there (the obstacles are closer than the margin): every law from a stop must
+// pass it before or after, which bounds its arrival at the end from below.
+struct Conflict {
+  std::size_t grid;
+  double lo, hi;  // [s]
 };
 
 struct Item {
@@ -71,7 +90,6 @@ class Search {
     for (std::size_t i = 0; i < n; ++i)
       free_t_[i + 1] =
           free_t_[i] + 2.0 * stages.step(i) / (std::sqrt(ws.x[i]) + std::sqrt(ws.x[i + 1]));
-    rest_left_.assign(stops_.size(), kInf);
     windows_.resize(stops_.size());
   }
 
@@ -85,19 +103,19 @@ class Search {
       it = legs_cache_.emplace(std::make_pair(a, b), legs_.leg(stops_[a], stops_[b])).first;
     return it->second;
   }
-  // The least time from rest at stop a (the start state at the start) to the end.
-  double rest_left(std::size_t a) {
-    if (std::isinf(rest_left_[a]) && a != goal()) {
-      const auto& l = leg(a, goal());
-      if (l) rest_left_[a] = l->duration();
-    }
-    return a == goal() ? 0.0 : rest_left_[a];
-  }
+  // A lower bound on the time from stop a to the end: the free law's, the
+  // fastest from anywhere.
+  double rest_left(std::size_t a) const { return free_t_.back() - free_t_[stops_[a]]; }
   const std::vector<Window>& windows(std::size_t a) {
     if (!windows_[a]) windows_[a] = rest_windows(stages_.grid(stops_[a]).s, c_);
     return *windows_[a];
   }
   std::optional<double> earliest_departure(const Leg& l, double lo, double hi);
+  void add_conflict(const StHit& hit);
+  // A lower bound on the arrival at the end of every law leaving stop a no
+  // earlier than `arrive`: the free time from rest, and the conflicts.
+  double lower_bound(std::size_t a, double arrive);
+  double key(const Item& item);
   void expand(int node);
   void time_edge(const Item& item);
   StLaw assemble(int goal_node) const;
@@ -109,7 +127,6 @@ class Search {
   LegBuilder legs_;
   std::vector<std::size_t> stops_;  // grid indices: the start, the stops, the end
   std::vector<double> free_t_;      // [s] the free law's time at each grid point
-  std::vector<double> rest_left_;
   std::vector<std::optional<std::vector<Window>>> windows_;
   std::map<std::pair<std::size_t, std::size_t>, std::optional<Leg>> legs_cache_;
   std::map<std::pair<std::size_t, int>, double> best_;  // earliest arrival per (stop, window)
@@ -119,23 +136,112 @@ class Search {
   double bound_ = kInf;
   std::optional<StHit> bound_hit_;  // the last conflict of the wait-at-start law
   int best_goal_ = -1;
+  std::vector<Conflict> conflicts_;
 };
+
+void Search::add_conflict(const StHit& hit) {
+  if (conflicts_.size() >= kMostConflicts || !(c_.rate_t > 0.0)) return;
+  std::size_t k = 0;
+  for (std::size_t lo = 0, hi = stages_.stages(); lo <= hi;) {  // the last grid point <= s
+    const std::size_t mid = (lo + hi) / 2;
+    if (stages_.grid(mid).s <= hit.s) {
+      k = mid;
+      lo = mid + 1;
+    } else {
+      if (mid == 0) break;
+      hi = mid - 1;
+    }
+  }
+  for (const Conflict& c : conflicts_)
+    if (c.grid == k && c.lo <= hit.t && hit.t <= c.hi) return;
+  const double s = stages_.grid(k).s;
+  const auto gap = [&](double t) { return c_.at(s, t).distance - c_.required; };
+  // A hit is a sample within twice the margin: the point is within the margin
+  // itself (no accepted law passes then) a little before (an obstacle the arm
+  // follows) or after (one it runs into), if at all.
+  const auto probe = [&](double direction) {
+    double t = hit.t;
+    for (int i = 0; i < kConflictProbes; ++i) {
+      const double g = gap(t);
+      if (g < kStClearanceMargin || t <= 0.0 || t >= c_.settle) break;
+      t = std::clamp(t + direction * std::max((g - kStClearanceMargin) / c_.rate_t, kDepartureStep),
+                     0.0, c_.settle);
+    }
+    return t;
+  };
+  double t = probe(-1.0);
+  if (gap(t) >= kStClearanceMargin) t = probe(1.0);
+  if (gap(t) >= kStClearanceMargin) return;
+  double lo = t, hi = t;
+  while (lo > 0.0) {  // back while too close: the distance changes at most rate_t
+    const double g = gap(lo);
+    if (g >= kStClearanceMargin) break;
+    lo = std::max(0.0, lo - std::max((kStClearanceMargin - g) / c_.rate_t, kDepartureStep));
+  }
+  for (;;) {
+    const double g = gap(hi);
+    if (g >= kStClearanceMargin) break;
+    if (hi >= c_.settle) {
+      hi = kInf;
+      break;
+    }
+    hi = std::min(c_.settle, hi + std::max((kStClearanceMargin - g) / c_.rate_t, kDepartureStep));
+  }
+  conflicts_.push_back({k, lo, hi});
+}
+
+double Search::lower_bound(std::size_t a, double arrive) {
+  if (a == goal()) return arrive;
+  // The leg from rest there to the end is the fastest way on from there.
+  const auto& l = leg(a, goal());
+  if (!l) return kInf;
+  double bound = arrive + l->duration();
+  for (const Conflict& c : conflicts_) {
+    if (c.grid <= l->first) continue;
+    double at = arrive + l->t[c.grid - l->first];  // the earliest it can pass there
+    if (at > c.lo && at < c.hi) at = c.hi;
+    bound = std::max(bound, at + free_t_.back() - free_t_[c.grid]);
+  }
+  return bound;
+}
+
+double Search::key(const Item& item) {
+  const Node& n = nodes_[static_cast<std::size_t>(item.node)];
+  return std::max(item.key, lower_bound(n.stop, n.arrive));
+}
 
 std::optional<double> Search::earliest_departure(const Leg& l, double lo, double hi) {
   // From `settle` on nothing moves: a departure then that is too close stays so.
   const double last = std::min(hi, std::max(lo, c_.settle));
   const bool bound_leg = l.first == 0 && l.last == stages_.stages();
-  for (double depart = lo;;) {
+  const auto hit_at = [&](double depart) {
     ++checks_;
     const auto hit = check_leg(l, stages_, depart, c_);
-    if (!hit) return depart;
-    if (bound_leg) bound_hit_ = hit;
+    if (hit && bound_leg) bound_hit_ = hit;
+    if (hit) add_conflict(*hit);
+    return hit;
+  };
+  double blocked = lo;  // the last departure found too close
+  for (double depart = lo;;) {
+    const auto hit = hit_at(depart);
+    if (!hit) {
+      if (depart == lo) return depart;
+      // Between a departure too close and a clear one: bisect to the first clear
+      // one (a clear one is always kept, so the result is clear).
+      double too_close = blocked, ok = depart;
+      while (ok - too_close > kDepartureStep && checks_ <= kMostLegChecks)
+        if (const double mid = 0.5 * (too_close + ok); hit_at(mid))
+          too_close = mid;
+        else
+          ok = mid;
+      return ok;
+    }
+    blocked = depart;
     if (depart >= last || !(c_.rate_t > 0.0) || checks_ > kMostLegChecks) return std::nullopt;
-    // The arm reaches hit->s at hit->t + (later - depart) when it leaves later;
-    // it cannot be far enough from the obstacles there before the distance has
-    // had time to grow by the margin it lacks.
-    const double lacking = c_.required + kStClearanceMargin - hit->d.distance;
-    depart = std::min(last, depart + std::max(lacking / c_.rate_t, kDepartureStep));
+    // The arm reaches hit->s at hit->t + (later - depart) when it leaves later:
+    // not before that point is clear again. Coarse steps, then the bisection.
+    depart = std::min(
+        last, depart + std::max(blocked_until(hit->s, hit->t, c_) - hit->t, kDepartureScan));
   }
 }
 
@@ -143,9 +249,7 @@ void Search::expand(int index) {
   const Node node = nodes_[static_cast<std::size_t>(index)];
   const double base = node.arrive - free_t_[stops_[node.stop]];
   for (std::size_t b = node.stop + 1; b < stops_.size(); ++b) {
-    const double rest = rest_left(b);
-    if (std::isinf(rest)) continue;  // no leg from rest there to the end
-    queue_.push({base + free_t_[stops_[b]] + rest, index, b, -1});
+    queue_.push({base + free_t_[stops_[b]] + rest_left(b), index, b, -1});
   }
 }
 
@@ -206,8 +310,17 @@ StLaw Search::run() {
   nodes_.push_back({0, 0.0, at_rest ? start.front().end : 0.0, -1, 0.0});
   queue_.push({rest_left(0), 0, kNodeItem, -1});
   while (!queue_.empty()) {
-    const Item item = queue_.top();
+    Item item = queue_.top();
     queue_.pop();
+    if (best_goal_ >= 0 &&
+        item.key >= nodes_[static_cast<std::size_t>(best_goal_)].arrive - kGoodEnough)
+      return assemble(best_goal_);
+    // Conflicts found since it was pushed may raise its bound: back in the queue.
+    if (const double k = key(item); k > item.key) {
+      item.key = k;
+      queue_.push(item);
+      continue;
+    }
     if (item.target == kNodeItem) {
       if (nodes_[static_cast<std::size_t>(item.node)].stop == goal()) return assemble(item.node);
       expand(item.node);
@@ -242,7 +355,8 @@ void Search::infeasible() {
                         " m from the moving obstacles";
   if (bound_hit_) {
     const StHit& h = *bound_hit_;
-    message += ": obstacle '" + c_.names.at(h.d.obstacle) + "' comes within " + num(h.d.distance) +
+    message += ": waiting at the start as long as it is clear, obstacle '" +
+               c_.names.at(h.d.obstacle) + "' comes within " + num(h.d.distance) +
                " m of the arm at s = " + num(h.s) + " m, t = " + num(h.t + c_.clock) + " s";
     if (h.t >= c_.settle)
       message += ", after it has stopped moving (t = " + num(c_.settle + c_.clock) +
@@ -250,10 +364,14 @@ void Search::infeasible() {
   }
   const auto& start = *windows_[0];
   if (!start.empty() && std::isfinite(start.front().end)) {
-    const double t = start.front().end;
-    const StDistance d = c_.at(0.0, t + kDepartureStep);
+    // The first time after the window that the arm at rest there is too close.
+    double t = start.front().end;
+    StDistance d = c_.at(0.0, t);
+    for (int k = 0; k < kMessageSteps && d.distance >= c_.required; ++k)
+      d = c_.at(0.0, t += kDepartureStep);
     message += "; obstacle '" + c_.names.at(d.obstacle) +
-               "' reaches the arm at rest at the start at t = " + num(t + c_.clock) + " s";
+               "' reaches the arm at rest at the start (" + num(d.distance) +
+               " m at t = " + num(t + c_.clock) + " s)";
   }
   throw Infeasible{message};
 }
