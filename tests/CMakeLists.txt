@@ -207,3 +207,4 @@ target_include_directories(test_moving_obstacles PRIVATE ${PROJECT_SOURCE_DIR}/s
 
 twolink_add_test(test_cell)
 target_link_libraries(test_cell PRIVATE twolink_io)
+twolink_add_test(test_cell_plan)

@@ -7,6 +7,7 @@
 
 #include <twolink/dynamics.hpp>
 
+#include "cell/clearance_check.hpp"
 #include "check.hpp"
 #include "jerk/plan_jerk.hpp"
 #include "limit_checks.hpp"
@@ -220,12 +221,6 @@ void plan_optimal(const Problem& problem, const OptimalOptions& options, Optimal
 void plan_optimal_with(const Problem& problem, const OptimalOptions& options,
                        OptimalMethodWorkspace& ws, Result& result, const MovingObstacles& moving) {
   validate(options);
-  // The jerk-limited solve replaces the time law after the search: it would
-  // not keep the moving obstacles' clearance.
-  if (moving && problem.limits.jerk)
-    throw InputError(
-        "limits.jerk with moving obstacles: the jerk-limited solve of method 'optimal' does not "
-        "keep clear of them; remove limits.jerk or the obstacles' motion");
   // The jerk-limited solve bounds the torque of one payload only.
   if (problem.limits.jerk && problem.limits.torque && problem.payload_range)
     throw InputError(
@@ -267,6 +262,9 @@ void plan_optimal_with(const Problem& problem, const OptimalOptions& options,
   }
   result.motion.path = std::move(solution.path);
   result.motion.law = std::move(solution.law);
+  // A rest's place as the cell's outputs give it: the tip's arc length.
+  for (CellWait& w : result.cell_waits)
+    w.s = tip_arc_length(problem.arm, result.motion, w.t_start - problem.cell_time);
   const std::optional<JerkSolveReport> jerk = solution.jerk;
   result.details = static_cast<OptimalDetails&&>(std::move(solution));
   if (jerk_maxima) {

@@ -75,8 +75,6 @@ StLaw replace_by_moving_law(const StageConstraints& stages, OptimalWorkspace& ws
 void add_waits(const StLaw& law, double clock, double free_duration, OptimalSolution& plan,
                Result& result) {
   TimeLaw& tl = plan.law;
-  std::vector<double> wait_s;  // [m] where each rest is, before the grid grows
-  for (const StWait& w : law.waits) wait_s.push_back(tl.s[w.grid]);
   // From the last rest back, so that the grid indices of the earlier ones hold.
   for (auto w = law.waits.rbegin(); w != law.waits.rend(); ++w) {
     const std::size_t k = w->grid;
@@ -107,9 +105,9 @@ void add_waits(const StLaw& law, double clock, double free_duration, OptimalSolu
     result.knot_times[k] = tl.t[plan.knot_grid[k]];
   result.duration = tl.t.back();
   result.cell_waits.clear();
-  for (std::size_t k = 0; k < law.waits.size(); ++k)
-    result.cell_waits.push_back(
-        {law.waits[k].t_start + clock, law.waits[k].t_end + clock, wait_s[k]});
+  // Their place (the tip's arc length) once the motion is built.
+  for (const StWait& w : law.waits)
+    result.cell_waits.push_back({w.t_start + clock, w.t_end + clock});
   result.cell_delay = std::max(0.0, result.duration - free_duration);
 }
 

@@ -37,7 +37,8 @@ StLaw replace_by_moving_law(const StageConstraints& stages, OptimalWorkspace& ws
 /// The rests of `law` inserted into the plan's time law (a stage of zero length
 /// in s each), the knot times, waypoints and profile stretches after them moved
 /// on, and the result's duration, cell_waits (on the obstacles' clock, from
-/// `clock`) and cell_delay set.
+/// `clock`; their arc length is left for the caller, who has the motion) and
+/// cell_delay set.
 void add_waits(const StLaw& law, double clock, double free_duration, OptimalSolution& plan,
                Result& result);
 
