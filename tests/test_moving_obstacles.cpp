@@ -192,9 +192,9 @@ TEST(MovingObstacles, DiscParkedOnThePathForEverIsInfeasibleNamingIt) {
 }
 
 TEST(MovingObstacles, DiscReachingTheArmAtRestAtTheStartMakesItLeaveAndWaitOnTheWay) {
-  // The first disc sweeps over the start from t = 0.5 s; the second crosses the
+  // The first disc sweeps over the start at t = 0.25 s; the second crosses the
   // middle late: the arm leaves at once and waits between the two.
-  const Disc sweep{{{0.0, 0.20, -0.15}, {0.5, 0.45, -0.15}, {1.0, 0.70, -0.15}}};
+  const Disc sweep{{{0.0, 0.325, -0.15}, {0.25, 0.45, -0.15}, {0.5, 0.575, -0.15}}};
   const Disc late{{{0.0, 0.25, 0.05}, {1.0, 0.75, 0.05}}};
   const Problem p = line_problem();
   const Result r = plan_with(p, obstacles({sweep, late}));
@@ -211,7 +211,7 @@ TEST(MovingObstacles, NeverSlowerThanABruteForceOnAFineGrid) {
   const Result free = plan_with(p, {});
   const std::vector<std::vector<Disc>> cases = {
       {kCrossing},
-      {Disc{{{0.0, 0.20, -0.15}, {0.5, 0.45, -0.15}, {1.0, 0.70, -0.15}}},
+      {Disc{{{0.0, 0.325, -0.15}, {0.25, 0.45, -0.15}, {0.5, 0.575, -0.15}}},
        Disc{{{0.0, 0.25, 0.05}, {1.0, 0.75, 0.05}}}},
       {Disc{{{0.0, 0.45, 0.30}, {1.2, 0.45, -0.30}}}},  // along the path, towards the arm
   };

@@ -50,50 +50,44 @@ bool LegBuilder::can_rest(std::size_t k) const {
   return true;
 }
 
-const LegBuilder::Braking& LegBuilder::braking(std::size_t stop) {
+const LegBuilder::Braking& LegBuilder::braking(std::size_t stop, std::size_t down_to) {
   auto& slot = braking_[stop];
-  if (slot) return *slot;
-  Braking b;
-  if (!can_rest(stop)) {
-    slot = b;
-    return *slot;
+  if (!slot) {
+    slot = Braking{};
+    slot->ok = can_rest(stop);
+    slot->from = stop;
+    slot->reversed = {{0.0, 0.0}};
   }
-  std::vector<Interval> reversed{{0.0, 0.0}};
+  Braking& b = *slot;
+  // Backwards from rest at the stop, only as far as a leg needs (a braking
+  // from full speed can span much of the path) and until the sets are the
+  // method's own.
   Rows rows{};
-  std::size_t from = 0;
-  for (std::size_t i = stop; i-- > 0;) {
-    const int count = stages_.rows(i, reversed.back(), rows);
+  while (b.ok && !b.merged && b.from > down_to) {
+    const std::size_t i = b.from - 1;
+    const int count = stages_.rows(i, b.reversed.back(), rows);
     const Interval k = project(rows, count, start_cap(i), stages_.step(i));
     if (!(k.lo <= k.hi) || !std::isfinite(k.hi)) {
-      // No state at i stops at `stop`: legs from i or before cannot end there.
-      from = i + 1;
-      b.ok = false;
-      b.from = from;
-      reversed.clear();
-      slot = b;
-      return *slot;
-    }
-    if (same(k, ws_.k[i])) {
-      from = i + 1;
+      b.blocked = true;  // no state at i or before stops at `stop`
       break;
     }
-    reversed.push_back(k);
-    if (i == 0) from = 0;
+    if (same(k, ws_.k[i])) {
+      b.merged = true;
+      break;
+    }
+    b.reversed.push_back(k);
+    b.from = i;
   }
-  b.from = from;
-  b.sets.assign(reversed.rbegin(), reversed.rend());
-  b.ok = true;
-  slot = std::move(b);
-  return *slot;
+  return b;
 }
 
 std::optional<Leg> LegBuilder::leg(std::size_t first, std::size_t last) {
   const std::size_t n = stages_.stages();
   if (first >= last || last > n) return std::nullopt;
-  const Braking* b = last < n ? &braking(last) : nullptr;
-  if (b && (!b->ok || (b->from > 0 && b->sets.empty()))) return std::nullopt;
+  const Braking* b = last < n ? &braking(last, first) : nullptr;
+  if (b && (!b->ok || (b->blocked && first < b->from))) return std::nullopt;
   const auto target = [&](std::size_t i) {
-    return b && i >= b->from ? b->sets[i - b->from] : ws_.k[i];
+    return b && i >= b->from ? b->reversed[last - i] : ws_.k[i];
   };
   const double x0 = first == 0 ? end_x(stages_, true) : 0.0;
   const Interval k0 = target(first);

@@ -45,15 +45,15 @@ class LegBuilder {
   std::optional<Leg> leg(std::size_t first, std::size_t last);
 
  private:
-  // The braking sets ending at rest at `stop`: sets[i - from] for i >= from;
-  // below `from` they equal the controllable sets. Empty when rest cannot be
-  // reached there.
+  // The braking sets ending at rest at a stop, computed down to `from`:
+  // reversed[j] is the set at stop - j. Below `from` they are the controllable
+  // sets once `merged`; `blocked`: no state below `from` stops there.
   struct Braking {
     std::size_t from = 0;
-    std::vector<Interval> sets;
-    bool ok = false;
+    std::vector<Interval> reversed;
+    bool ok = false, merged = false, blocked = false;
   };
-  const Braking& braking(std::size_t stop);
+  const Braking& braking(std::size_t stop, std::size_t down_to);
   double start_cap(std::size_t i) const;
 
   const StageConstraints& stages_;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ranges>
 #include <variant>
 
 namespace twolink::detail {
@@ -76,9 +77,9 @@ void add_waits(const StLaw& law, double clock, double free_duration, OptimalSolu
                Result& result) {
   TimeLaw& tl = plan.law;
   // From the last rest back, so that the grid indices of the earlier ones hold.
-  for (auto w = law.waits.rbegin(); w != law.waits.rend(); ++w) {
-    const std::size_t k = w->grid;
-    const double rest = w->t_end - w->t_start;
+  for (const StWait& w : std::views::reverse(law.waits)) {
+    const std::size_t k = w.grid;
+    const double rest = w.t_end - w.t_start;
     const auto at = [k](auto& v, std::size_t offset) {
       return v.begin() + static_cast<std::ptrdiff_t>(k + offset);
     };
@@ -97,8 +98,8 @@ void add_waits(const StLaw& law, double clock, double free_duration, OptimalSolu
     resting.t += rest;
     plan.waypoints.insert(at(plan.waypoints, 1), resting);
     for (auto& f : plan.profile_shortfalls) {
-      if (f.t_from >= w->t_start) f.t_from += rest;
-      if (f.t_to > w->t_start) f.t_to += rest;
+      if (f.t_from >= w.t_start) f.t_from += rest;
+      if (f.t_to > w.t_start) f.t_to += rest;
     }
   }
   for (std::size_t k = 0; k < result.knot_times.size(); ++k)

@@ -41,7 +41,7 @@ constexpr double kShortestWait = 1e-9;  // [s]
 // bounds the work on inputs with many obstacles and windows.
 constexpr int kMostLegChecks = 20000;
 // The search ends when no law left can arrive this much earlier than the best found.
-constexpr double kGoodEnough = 5e-4;  // [s]
+constexpr double kGoodEnough = 2e-3;  // [s]
 // Samples searched after a hit for the time its point is within the margin.
 constexpr int kConflictProbes = 50;
 // Conflicts kept for the lower bounds.
@@ -116,7 +116,7 @@ class Search {
   // earlier than `arrive`: the free time from rest, and the conflicts.
   double lower_bound(std::size_t a, double arrive);
   double key(const Item& item);
-  void expand(int node);
+  void expand(int index);
   void time_edge(const Item& item);
   StLaw assemble(int goal_node) const;
   [[noreturn]] void infeasible();
