@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ranges>
 #include <variant>
 
 namespace twolink::detail {
@@ -77,7 +76,8 @@ void add_waits(const StLaw& law, double clock, double free_duration, OptimalSolu
                Result& result) {
   TimeLaw& tl = plan.law;
   // From the last rest back, so that the grid indices of the earlier ones hold.
-  for (const StWait& w : std::views::reverse(law.waits)) {
+  for (std::size_t r = law.waits.size(); r-- > 0;) {
+    const StWait& w = law.waits[r];
     const std::size_t k = w.grid;
     const double rest = w.t_end - w.t_start;
     const auto at = [k](auto& v, std::size_t offset) {
