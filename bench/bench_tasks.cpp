@@ -11,6 +11,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -54,6 +56,20 @@ const char* const kPickPlace = "examples/pick-place/pick-place.yaml";
 // A 2 kg payload lifted against gravity with torque limits.
 const char* const kLift = "examples/vertical-lift/vertical-lift.yaml";
 
+// The pick-and-place in its cell: a fixture below the path that the elbow
+// clears, and a part on a conveyor crossing the workspace upwards at y = 0.15 m
+// that meets the free plan's end: the arm waits for it.
+const char* const kPickPlaceCell = R"(
+cell:
+  link_radius: [0.03, 0.025]
+  tool_radius: 0.04
+  clearance: 0.01
+  obstacles:
+    - {name: fixture, circle: {center: [0.45, -0.30], radius: 0.04}}
+    - {name: part, circle: {center: [0.15, -0.05], radius: 0.03},
+       motion: {waypoints: [[0.0, 0.0, 0.0], [2.0, 0.0, 1.0]]}}
+)";
+
 // Plans `config` repeatedly, with the grid and the refinement rounds as counters.
 void run(benchmark::State& state, const io::Config& config) {
   const Result result = bench::plan_repeatedly(state, config.problem, config.method);
@@ -71,12 +87,23 @@ void BM_PickPlaceOptimal(benchmark::State& state) { run_file(state, kPickPlace);
 void BM_PickPlaceJerk(benchmark::State& state) {
   run_file(state, kPickPlace, {"limits.jerk=[500, 800]"});
 }
+// The pick-and-place example's text with the cell above appended.
+void BM_PickPlaceCell(benchmark::State& state) {
+  std::ifstream file(example(kPickPlace));
+  std::stringstream text;
+  text << file.rdbuf() << kPickPlaceCell;
+  const io::Config config = io::parse_config(text.str(), "benchmark", ".");
+  const Result result = bench::plan_repeatedly(state, config.problem, config.method);
+  state.counters["delay_s"] = result.cell_delay;
+  state.counters["waits"] = static_cast<double>(result.cell_waits.size());
+}
 void BM_RectangleOptimal(benchmark::State& state) { run_text(state, kRectangle); }
 void BM_LiftOptimal(benchmark::State& state) { run_file(state, kLift); }
 void BM_CircleOptimal(benchmark::State& state) { run_text(state, kCircle); }
 
 BENCHMARK(BM_PickPlaceOptimal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PickPlaceJerk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PickPlaceCell)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RectangleOptimal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LiftOptimal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CircleOptimal)->Unit(benchmark::kMillisecond);

@@ -50,7 +50,7 @@ std::string branch(Elbow elbow) {
 }  // namespace
 
 ObstacleMinimum continuous_clearance(const ArmParams& arm, const Cell& cell, std::size_t index,
-                                     const Motion& motion) {
+                                     const Motion& motion, double clock) {
   const Obstacle& o = cell.obstacles[index];
   // Any point of link 1 moves at most l1 |phi1'|, any point of link 2 or the tool
   // at most l1 |phi1'| + l2 |phi1' + phi2'|: with w the larger joint rate, at most
@@ -60,7 +60,7 @@ ObstacleMinimum continuous_clearance(const ArmParams& arm, const Cell& cell, std
   JointState state;
   const auto at = [&](double t) {
     motion.at_time(t, state);
-    return clearance_to(arm, cell, index, state.phi, t);
+    return clearance_to(arm, cell, index, state.phi, t + clock);
   };
   ObstacleMinimum best{at(0.0), 0.0};
   const auto take = [&](const Clearance& c, double t) {
@@ -197,7 +197,9 @@ void finish_clearance(Result& result) {
   const ArmParams& arm = result.problem.arm;
   Least overall, fixed, moving;
   for (std::size_t i = 0; i < cell->obstacles.size(); ++i) {
-    const ObstacleMinimum m = continuous_clearance(arm, *cell, i, result.motion);
+    // A program's move meets the moving obstacles at its start time (Problem::cell_time).
+    const ObstacleMinimum m =
+        continuous_clearance(arm, *cell, i, result.motion, result.problem.cell_time);
     for (Least* l : {&overall, cell->obstacles[i].moves() ? &moving : &fixed})
       if (!l->found || m.clearance.distance < l->at.clearance.distance) *l = {m, true};
   }

@@ -37,8 +37,9 @@ struct ObstacleMinimum {
 /// of the motion is sampled so that no point of a body moves more than a couple
 /// of millimetres between samples, then every interval whose bound can lie below
 /// the least sample is halved until it is within kClearanceResolution of it.
+/// The moving obstacles are placed at time t + clock.
 ObstacleMinimum continuous_clearance(const ArmParams& arm, const Cell& cell, std::size_t index,
-                                     const Motion& motion);
+                                     const Motion& motion, double clock = 0.0);
 
 /// [m] the tip's arc length along the motion from 0 to t.
 double tip_arc_length(const ArmParams& arm, const Motion& motion, double t);

@@ -133,9 +133,8 @@ MethodEntry optimal_method_entry() {
   using L = LimitHandling;
   // velocity, acceleration, jerk, torque, position, speed_limit, speed_profile,
   // moving_obstacles
-  e.limits = {L::imposes, L::imposes, L::imposes, L::imposes, L::imposes,
-              L::imposes, L::imposes, L::refuses};  // moving obstacles: refused until the time law
-                                                    // keeps clear of them
+  e.limits = {L::imposes, L::imposes, L::imposes, L::imposes,
+              L::imposes, L::imposes, L::imposes, L::imposes};
   e.moving_ends = true;
   e.plan = [](const Problem& problem, const MethodOptions& options, MethodWorkspace* ws,
               Result& result) {

@@ -1,5 +1,6 @@
 #include "program/joined.hpp"
 
+#include "cell/clearance_check.hpp"
 #include "check.hpp"
 #include "position_limits.hpp"
 
@@ -201,6 +202,19 @@ void join_parts(std::vector<JoinPart> parts, Problem whole, bool as_moves, Resul
   joined.knot_speed_error = joined_speed_error(parts);
   joined.max_path_deviation = deviation;
   joined.path_refinements = refinements;
+  double arc_before = 0.0;  // [m] the tip's arc length before each part
+  const bool waits = std::any_of(parts.begin(), parts.end(),
+                                 [](const JoinPart& p) { return !p.result.cell_waits.empty(); });
+  for (const auto& part : parts) {  // already on the joined clock (Problem::cell_time)
+    const Result& r = part.result;
+    for (CellWait w : r.cell_waits) {
+      w.s += arc_before;
+      joined.cell_waits.push_back(w);
+    }
+    joined.cell_delay += r.cell_delay;
+    if (waits && &part != &parts.back())
+      arc_before += tip_arc_length(r.problem.arm, r.motion, r.duration);
+  }
   joined.problem = std::move(whole);
   out = std::move(joined);
   out.details = JoinedDetails{};

@@ -61,6 +61,7 @@ bool same_payload(const Problem& a, const Problem& b) {
 // blends are planned as one path and split again.
 Result plan_moves(const Program& program, const MethodOptions& options, Elbow elbow) {
   std::vector<detail::JoinPart> parts;
+  double clock = 0.0;  // [s] program time: the moving obstacles' clock
   for (std::size_t k = 0; k < program.moves.size();) {
     std::size_t last = k;
     while (program.moves[last].blend > 0.0) ++last;  // validate: never the last move
@@ -68,6 +69,7 @@ Result plan_moves(const Program& program, const MethodOptions& options, Elbow el
     if (last > k) blended = detail::blended_moves(program, k, last);
     Problem p = blended ? blended->problem : program.moves[k].problem;
     p.elbow = elbow;
+    p.cell_time = clock;
     const std::string item = last > k ? move_item(k) + " to " + move_item(last) : move_item(k);
     Result r;
     try {
@@ -83,6 +85,7 @@ Result plan_moves(const Program& program, const MethodOptions& options, Elbow el
                          ": " + r.status.message;
       return r;
     }
+    clock += r.duration + program.moves[last].dwell;
     std::vector<detail::MoveSpan> spans;
     if (blended) spans = detail::split_blended(*blended, r);
     parts.push_back({std::move(r), program.moves[last].dwell, std::move(spans)});
