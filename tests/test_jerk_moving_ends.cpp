@@ -137,8 +137,7 @@ TEST(JerkMovingEnds, WithoutIpoptAMovingEndIsRefusedSayingWhy) {
   const io::Config c = io::parse_config(kHead + kFirst + "}\n", "moving.yaml");
   const Result r = plan(c.problem, c.method);
   EXPECT_FALSE(r.has_motion());
-  EXPECT_NE(r.status.message.find("TWOLINK_WITH_IPOPT=OFF"), std::string::npos)
-      << r.status.message;
+  EXPECT_NE(r.status.message.find("TWOLINK_WITH_IPOPT=OFF"), std::string::npos) << r.status.message;
 }
 
 }  // namespace
