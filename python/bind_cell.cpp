@@ -116,6 +116,12 @@ void bind_cell(py::module_& m) {
       .def_readonly("body", &MinClearance::body)
       .def_readonly("t", &MinClearance::t, "[s]")
       .def_readonly("s", &MinClearance::s, "[m] the tip's arc length at t");
+  py::class_<CellWait>(m, "CellWait",
+                       "A rest the optimal method takes to let a moving obstacle pass, as "
+                       "summary.json's cell.waits.")
+      .def_readonly("t_start", &CellWait::t_start, "[s] on the obstacles' clock")
+      .def_readonly("t_end", &CellWait::t_end, "[s]")
+      .def_readonly("s", &CellWait::s, "[m] the tip's arc length where it rests");
   auto result = py::reinterpret_borrow<py::class_<PyResult>>(m.attr("Result"));
   result
       .def_property_readonly(
@@ -123,7 +129,13 @@ void bind_cell(py::module_& m) {
           "MinClearance, or None without obstacles")
       .def_property_readonly(
           "elbow_choice", [](const PyResult& p) { return p.r.elbow_choice; },
-          "Why elbow: auto passed the positive branch over ('' otherwise)");
+          "Why elbow: auto passed the positive branch over ('' otherwise)")
+      .def_property_readonly(
+          "cell_waits", [](const PyResult& p) { return p.r.cell_waits; },
+          "List[CellWait]: the rests for moving obstacles (empty without)")
+      .def_property_readonly(
+          "cell_delay", [](const PyResult& p) { return p.r.cell_delay; },
+          "[s] the duration against the same plan without moving obstacles");
 }
 
 }  // namespace twolink::python

@@ -2,6 +2,7 @@
 on a Problem, the distance at one pose, and a plan's least distance."""
 
 import math
+import pathlib
 
 import pytest
 
@@ -92,3 +93,23 @@ def test_bad_obstacles_raise_input_error():
     c.obstacles = [twolink.Obstacle.circle("post", [0.3, 0.0], -0.1)]
     with pytest.raises(twolink.InputError, match="circle.radius must be non-negative"):
         twolink.clearance(arm, c, [0.0, 0.0])
+
+
+def test_moving_part_waits_and_delay():
+    """The conveyor example: the arm rests while the part passes; the delay is
+    the duration against the same plan with the part removed."""
+    root = pathlib.Path(__file__).resolve().parents[2]
+    text = (root / "examples" / "cell" / "conveyor.yaml").read_text()
+    result = twolink.plan(twolink.load_config(text))
+    assert result.status.ok
+    waits = result.cell_waits
+    assert len(waits) >= 1
+    for w in waits:
+        assert 0.0 <= w.t_start < w.t_end <= result.duration
+        assert w.s > 0.0
+    # The same file without the moving part: no waits, the free duration.
+    free_text = text.split("    - {name: part,")[0]
+    free = twolink.plan(twolink.load_config(free_text))
+    assert free.status.ok and free.cell_waits == [] and free.cell_delay == 0.0
+    assert result.cell_delay == pytest.approx(result.duration - free.duration, abs=1e-9)
+    assert result.cell_delay > 0.0

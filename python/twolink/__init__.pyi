@@ -129,6 +129,11 @@ class Cell:
     def tool(self) -> float: ...
     def copy(self) -> Cell: ...
 
+class CellWait:
+    t_start: float
+    t_end: float
+    s: float
+
 class MinClearance:
     distance: float  # [m]
     obstacle: int    # index into problem.cell.obstacles
@@ -331,6 +336,8 @@ class Result:
     moves: List[MoveRecord]  # a program's moves; empty for a single move
     min_clearance: Optional[MinClearance]  # with obstacles
     elbow_choice: str
+    cell_waits: List[CellWait]  # rests for moving obstacles (optimal method)
+    cell_delay: float  # [s] against the same plan without moving obstacles
     def simulate(self, *, arm: Union[Dict[str, float], ArmParams, None] = ..., rate: float = ...,
                  bandwidth: float = ..., kp: Sequence[float] = ..., kd: Sequence[float] = ...,
                  feedforward: bool = ..., encoder_resolution: float = ...) -> Dict[str, Any]: ...
