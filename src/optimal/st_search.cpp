@@ -77,7 +77,7 @@ constexpr std::size_t kNodeItem = static_cast<std::size_t>(-1);
 class Search {
  public:
   Search(const StageConstraints& stages, const OptimalWorkspace& ws, const MovingClearance& c)
-      : stages_(stages), ws_(ws), c_(c), legs_(stages, ws) {
+      : stages_(stages), c_(c), legs_(stages, ws) {
     const std::size_t n = stages.stages();
     stops_.push_back(0);
     for (std::size_t k = 1; k <= kStops; ++k) {
@@ -122,7 +122,6 @@ class Search {
   [[noreturn]] void infeasible();
 
   const StageConstraints& stages_;
-  const OptimalWorkspace& ws_;
   const MovingClearance& c_;
   LegBuilder legs_;
   std::vector<std::size_t> stops_;  // grid indices: the start, the stops, the end
