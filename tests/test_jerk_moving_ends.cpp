@@ -135,9 +135,18 @@ TEST(JerkMovingEnds, StartStateContinuesASampledState) {
 TEST(JerkMovingEnds, WithoutIpoptAMovingEndIsRefusedSayingWhy) {
   if (kWithIpopt) GTEST_SKIP() << "this build has the Ipopt fallback";
   const io::Config c = io::parse_config(kHead + kFirst + "}\n", "moving.yaml");
-  const Result r = plan(c.problem, c.method);
+  std::string message;
+  try {
+    plan(c.problem, c.method);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("TWOLINK_WITH_IPOPT=OFF"), std::string::npos) << message;
+  // The planner object returns the refusal as its status, with no motion.
+  Planner planner;
+  Result r;
+  EXPECT_EQ(planner.plan(c.problem, c.method, r).code, StatusCode::invalid_input);
   EXPECT_FALSE(r.has_motion());
-  EXPECT_NE(r.status.message.find("TWOLINK_WITH_IPOPT=OFF"), std::string::npos) << r.status.message;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <twolink/io/csv.hpp>
 #include <twolink/io/paper_example.hpp>
 #include <twolink/planner.hpp>
+#include <twolink/version.hpp>
 
 #include "support/cli_fixture.hpp"
 #include "support/input_error.hpp"
@@ -386,10 +387,16 @@ TEST(MovingEnds, ThePaperMethodRefusesThemByName) {
   const auto jerk = config(kLineUp + ", end_speed: 0.2}\n", ".");
   io::Config j = jerk;
   j.problem.limits.jerk = Vec2(1000.0, 1000.0);
-  // With a jerk limit the optimal method plans a moving end too (test_jerk_moving_ends).
-  const Result moving = plan(j.problem, j.method);
-  ASSERT_TRUE(moving.has_motion()) << moving.status.message;
-  EXPECT_NEAR(moving.tip_speed(moving.duration), 0.2, 1e-9);
+  // With a jerk limit the optimal method plans a moving end too (test_jerk_moving_ends),
+  // on the Ipopt fallback: a build without it refuses, naming the missing solver.
+  if (kWithIpopt) {
+    const Result moving = plan(j.problem, j.method);
+    ASSERT_TRUE(moving.has_motion()) << moving.status.message;
+    EXPECT_NEAR(moving.tip_speed(moving.duration), 0.2, 1e-9);
+  } else {
+    EXPECT_THAT(input_error_message([&] { plan(j.problem, j.method); }),
+                HasSubstr("TWOLINK_WITH_IPOPT=OFF"));
+  }
   EXPECT_THAT(input_error_message([] { config(kLineUp + ", end_speed: -1}\n"); }),
               AllOf(HasSubstr("path.end_speed"), HasSubstr("-1")));
 }
