@@ -387,6 +387,8 @@ TEST(MovingEnds, ThePaperMethodRefusesThemByName) {
   const auto jerk = config(kLineUp + ", end_speed: 0.2}\n", ".");
   io::Config j = jerk;
   j.problem.limits.jerk = Vec2(1000.0, 1000.0);
+  // Generous: a moving end is solved by Ipopt, slow under the sanitizers.
+  j.method.optimal.jerk.time_limit = 120.0;
   // With a jerk limit the optimal method plans a moving end too (test_jerk_moving_ends),
   // on the Ipopt fallback: a build without it refuses, naming the missing solver.
   if (kWithIpopt) {
