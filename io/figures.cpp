@@ -98,6 +98,7 @@ Figure path_figure(const PlanFolder& p) {
   d.begin("shoulder", "y z");
   d.row({0.0, 0.0});
   std::vector<std::size_t> pose_rows;
+  pose_rows.reserve(pose_knots.size());
   for (int k : pose_knots) pose_rows.push_back(static_cast<std::size_t>(k - 1));
   const std::string cell_lines = cell_path_blocks(d, p, pose_rows);
 
