@@ -109,7 +109,7 @@ Figure path_figure(const PlanFolder& p) {
   b += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", num(-m), num(m), num(-m), num(m));
   b += "set key at screen 0.68, graph 1 left top\n";
   b += "plot 'path.dat' index '[reach]' using 1:2 with lines ls 12 title " +
-       q(fmt::format("reach, l_1 + l_2 = {} m", num(reach))) + ", \\\n";
+       q(fmt::format("reach, l_1 + l_2 = {:.4g} m", reach)) + ", \\\n";
   if (has_inner) b += "  '' index '[inner]' using 1:2 with lines ls 12 notitle, \\\n";
   if (p.initial)
     b += "  '' index '[initial]' using 1:2 with lines ls 6 lw 7 title \"tip path, initial\", \\\n"

@@ -93,7 +93,7 @@ std::string cell_path_blocks(Data& d, const PlanFolder& p, const std::vector<std
   }
   d.row({0.0, 0.0});
   return "  '' index '[obstacles]' using 1:2 with lines lw 2 lc rgb \"#b2182b\" title " +
-         q(moving ? "obstacles (moving: at each pose's time)" : "obstacles") +
+         q(moving ? "obstacles (at the poses' times)" : "obstacles") +
          ", \\\n  '' index '[capsules]' using 1:2 with lines lw 1 lc rgb \"#2166ac\" title "
          "\"link capsules, tool\", \\\n";
 }

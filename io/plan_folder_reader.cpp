@@ -163,9 +163,14 @@ PlanFolder read_plan_folder(const fs::path& dir) {
   }
   p.knots = table(dir, pf::kKnots);
   if (summary.has("/cell") && summary.at("/cell").is_object()) {
-    // JSON is YAML: the cell as summary.json holds it reads as the `cell:` keys.
+    // JSON is YAML: the cell as summary.json holds it reads as the `cell:` keys,
+    // once the plan's own results beside them (the rests and the delay around
+    // moving obstacles) are set aside.
+    json cell = summary.at("/cell");
+    cell.erase("waits");
+    cell.erase("delay_s");
     const detail::Reader r(summary.file + " /cell");
-    p.cell = detail::read_cell(r, YAML::Load(summary.at("/cell").dump()));
+    p.cell = detail::read_cell(r, YAML::Load(cell.dump()));
   }
   if (lists(files, pf::kInitialTrajectory)) p.initial = table(dir, pf::kInitialTrajectory);
   if (lists(files, pf::kIterations)) p.iterations = table(dir, pf::kIterations);

@@ -81,6 +81,9 @@ Vec2 continuous_max(const Motion& m, F f) {
         if (k == last)
           rise = 2.0 * (std::abs(b - v[last - 1][j]) +
                         std::abs(b - 2.0 * v[last - 1][j] + v[last - 2][j]));
+        // One that cannot rise above the largest sample so far cannot raise the
+        // maximum (which is at least that): not kept.
+        if (b + rise <= peak[j]) continue;
         candidates.push_back({i, j, tq[k > 0 ? k - 1 : 0], tq[std::min(k + 1, last)], b + rise});
       }
   }

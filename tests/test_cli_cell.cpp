@@ -112,3 +112,28 @@ TEST_F(Cli, CellFiguresDrawTheObstaclesAndTheClearance) {
 }
 
 }  // namespace
+
+namespace {
+
+// A plan around moving obstacles holds its rests and delay under "cell" in
+// summary.json: reading the folder back (plot, check) takes the cell without them.
+TEST_F(Cli, PlanAroundMovingObstaclesPlotsAndChecksFromItsFolder) {
+  const fs::path conveyor = kSourceDir / "examples" / "cell" / "conveyor.yaml";
+  ASSERT_EQ(run({"plan", conveyor.string(), "-o", out().string()}).code, 0);
+  const std::string dir = out().string();
+  Result r = run({"check", dir});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "clearance ")) << r.out;
+  // The conveyor's part moved so that it meets the motion: a clearance not kept.
+  r = run({"check", dir, "--set",
+           "cell.obstacles=[{name: part, circle: {center: [0.15, -0.05], radius: 0.03}, "
+           "motion: {waypoints: [[0.0, 0.0, 0.0], [4.0, 0.0, 1.0]]}}]"});
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "obstacle 'part'")) << r.out;
+  if (!fs::exists("/usr/bin/gnuplot")) GTEST_SKIP() << "no gnuplot";
+  r = run({"plot", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(read_text(out() / "figures" / "motion.dat"), "# [obstacles]"));
+}
+
+}  // namespace

@@ -102,6 +102,27 @@ TEST(MovingCell, ConveyorWaitsNoLongerThanTheBoundAndKeepsTheClearance) {
   EXPECT_TRUE(r.checks.all_hold()) << r.status.message;
 }
 
+// With the feeder pushing the next part up behind the arm, waiting at the start
+// is not possible: the plan sets off at once and rests on the path.
+TEST(MovingCell, FeederBehindTheArmMakesItRestOnThePath) {
+  const cli::fs::path file = cli::kSourceDir / "examples" / "cell" / "conveyor_feeder.yaml";
+  const io::Config c = io::parse_config(cli::read_text(file), file.string());
+  const Result r = plan(c.problem, c.method);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const Result free = plan(without_moving(c.problem), c.method);
+  ASSERT_TRUE(free.status.ok()) << free.status.message;
+  EXPECT_FALSE(std::isfinite(wait_at_start_bound(free, *c.problem.cell)));
+  EXPECT_GE(least_moving_distance(r), c.problem.cell->clearance);
+  ASSERT_FALSE(r.cell_waits.empty());
+  for (const CellWait& w : r.cell_waits) {
+    EXPECT_GT(w.s, 0.0);
+    EXPECT_GT(w.t_start, 0.0);
+    EXPECT_LT(r.tip_speed(0.5 * (w.t_start + w.t_end)), 1e-9);
+  }
+  EXPECT_GT(r.duration, free.duration);
+  EXPECT_TRUE(r.checks.all_hold()) << r.status.message;
+}
+
 TEST(MovingCell, PartThatNeverMeetsThePlanChangesNothing) {
   // The conveyor 0.4 m further out, beyond the arm's reach.
   const std::string yaml =

@@ -2,8 +2,9 @@
 # carries a part up the line y = 0.30 m, round the arc and back to (0.10, 0.15),
 # while a part on a conveyor crossing the workspace upwards at y = 0.15 m
 # (0.5 m/s for 2 s) passes where the motion ends, at about the time the free
-# plan would get there. The optimal method stops on the way and waits until the
-# part has gone by: see cell.waits and cell.delay_s in summary.json.
+# plan would get there. The optimal method waits at the start until the part
+# will have gone by when the arm gets there: see cell.waits and cell.delay_s in
+# summary.json (conveyor_feeder.yaml makes it rest on the way).
 #   twolink plan examples/cell/conveyor.yaml -o out && twolink plot out
 method: optimal
 arm: {l1: 0.325, l2: 0.275, lc1: 0.16, lc2: 0.12, m1: 4.0, m2: 2.0, ma: 1.5, mb: 0.5,

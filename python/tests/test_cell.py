@@ -96,10 +96,11 @@ def test_bad_obstacles_raise_input_error():
 
 
 def test_moving_part_waits_and_delay():
-    """The conveyor example: the arm rests while the part passes; the delay is
-    the duration against the same plan with the part removed."""
+    """The conveyor example with its feeder: the arm rests on the path while
+    the part passes; the delay is the duration against the same plan with the
+    moving obstacles removed."""
     root = pathlib.Path(__file__).resolve().parents[2]
-    text = (root / "examples" / "cell" / "conveyor.yaml").read_text()
+    text = (root / "examples" / "cell" / "conveyor_feeder.yaml").read_text()
     result = twolink.plan(twolink.load_config(text))
     assert result.status.ok
     waits = result.cell_waits
@@ -107,8 +108,8 @@ def test_moving_part_waits_and_delay():
     for w in waits:
         assert 0.0 <= w.t_start < w.t_end <= result.duration
         assert w.s > 0.0
-    # The same file without the moving part: no waits, the free duration.
-    free_text = text.split("    - {name: part,")[0]
+    # The same file without the moving obstacles: no waits, the free duration.
+    free_text = text.split("    - {name: feeder,")[0]
     free = twolink.plan(twolink.load_config(free_text))
     assert free.status.ok and free.cell_waits == [] and free.cell_delay == 0.0
     assert result.cell_delay == pytest.approx(result.duration - free.duration, abs=1e-9)

@@ -40,8 +40,11 @@ constexpr double kShortestWait = 1e-9;  // [s]
 // Legs timed before the search settles for the best law it has found: it
 // bounds the work on inputs with many obstacles and windows.
 constexpr int kMostLegChecks = 20000;
-// The search ends when no law left can arrive this much earlier than the best found.
-constexpr double kGoodEnough = 2e-3;  // [s]
+// The search ends when no law left can arrive this much earlier than the best
+// found. Its lower bounds let a law pass behind an obstacle at the free law's
+// speed, which no law of stops and waits does: they stay a few milliseconds
+// below the best law of this family, and a tighter end explores every leg.
+constexpr double kGoodEnough = 5e-3;  // [s]
 // Samples searched after a hit for the time its point is within the margin.
 constexpr int kConflictProbes = 50;
 // Conflicts kept for the lower bounds.
@@ -70,7 +73,10 @@ struct Item {
   int node;            // the node to expand, or the edge's parent
   std::size_t target;  // the edge's stop; npos for a node
   int window;          // the target's rest window the edge aims at, -1: the earliest
-  bool operator>(const Item& o) const { return key > o.key; }
+  std::size_t reach;   // the stop the item gets to (the node's own for a node)
+  // Equal keys: the item that gets farther first (a goal found early ends the
+  // search sooner).
+  bool operator>(const Item& o) const { return key > o.key || (key == o.key && reach < o.reach); }
 };
 constexpr std::size_t kNodeItem = static_cast<std::size_t>(-1);
 
@@ -248,7 +254,7 @@ void Search::expand(int index) {
   const Node node = nodes_[static_cast<std::size_t>(index)];
   const double base = node.arrive - free_t_[stops_[node.stop]];
   for (std::size_t b = node.stop + 1; b < stops_.size(); ++b) {
-    queue_.push({base + free_t_[stops_[b]] + rest_left(b), index, b, -1});
+    queue_.push({base + free_t_[stops_[b]] + rest_left(b), index, b, -1, b});
   }
 }
 
@@ -281,8 +287,8 @@ void Search::time_edge(const Item& item) {
   if (ws && item.window < 0)  // the later windows, by leaving later
     for (std::size_t k = 0; k < ws->size(); ++k)
       if ((*ws)[k].start > arrive)
-        queue_.push(
-            {(*ws)[k].start + rest_left(item.target), item.node, item.target, static_cast<int>(k)});
+        queue_.push({(*ws)[k].start + rest_left(item.target), item.node, item.target,
+                     static_cast<int>(k), item.target});
   if (window >= 0) {
     auto [it, fresh] = best_.try_emplace({item.target, window}, arrive);
     if (!fresh) {
@@ -294,7 +300,7 @@ void Search::time_edge(const Item& item) {
   const int id = static_cast<int>(nodes_.size() - 1);
   if (to_goal && (best_goal_ < 0 || arrive < nodes_[static_cast<std::size_t>(best_goal_)].arrive))
     best_goal_ = id;
-  queue_.push({arrive + rest_left(item.target), id, kNodeItem, -1});
+  queue_.push({arrive + rest_left(item.target), id, kNodeItem, -1, item.target});
 }
 
 StLaw Search::run() {
@@ -307,7 +313,7 @@ StLaw Search::run() {
                      " s, closer than cell.clearance " + num(c_.required) + " m"};
   }
   nodes_.push_back({0, 0.0, at_rest ? start.front().end : 0.0, -1, 0.0});
-  queue_.push({rest_left(0), 0, kNodeItem, -1});
+  queue_.push({rest_left(0), 0, kNodeItem, -1, 0});
   while (!queue_.empty()) {
     Item item = queue_.top();
     queue_.pop();
