@@ -203,7 +203,7 @@ void infeasible(const Problem& problem, const MethodOptions& options, const std:
 }
 
 void plan_elbow(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
-                Result& result) {
+                Result& result, bool throw_clearance) {
   validate(problem);
   const MethodEntry& entry = method_entry(options.method);
   entry.validate_options(options);
@@ -213,6 +213,7 @@ void plan_elbow(const Problem& problem, const MethodOptions& options, detail::Pl
     try {
       plan_branch_in_cell(problem, options, entry, method_ws, result);
     } catch (const detail::ClearanceError& e) {
+      if (throw_clearance) throw;
       infeasible(problem, options, e.what(), result);
     }
     return;
@@ -256,15 +257,15 @@ void plan_elbow(const Problem& problem, const MethodOptions& options, detail::Pl
 }
 
 void run(const Problem& problem, const MethodOptions& options, detail::PlannerWorkspace& ws,
-         Result& result) {
+         Result& result, bool throw_clearance = false) {
   if (problem.start_state) {
     validate(problem);
     require_supported(method_entry(options.method), problem);
-    plan_elbow(with_start_state(problem), options, ws, result);
+    plan_elbow(with_start_state(problem), options, ws, result, throw_clearance);
     result.options = options;
     return;
   }
-  plan_elbow(problem, options, ws, result);
+  plan_elbow(problem, options, ws, result, throw_clearance);
   result.options = options;
 }
 
@@ -296,16 +297,28 @@ Status Planner::plan(const Problem& problem, const MethodOptions& options, Resul
   return result.status;
 }
 
-Result plan(const Problem& problem, const MethodOptions& options) {
+namespace {
+
+Result plan_throwing(const Problem& problem, const MethodOptions& options, bool throw_clearance) {
   const detail::StopScope scope(options.stop_requested);
   detail::PlannerWorkspace ws;
   Result result;
   try {
-    run(problem, options, ws, result);
+    run(problem, options, ws, result, throw_clearance);
   } catch (const detail::Cancelled& c) {
     cancelled(problem, options, c, result);
   }
   return result;
+}
+
+}  // namespace
+
+Result plan(const Problem& problem, const MethodOptions& options) {
+  return plan_throwing(problem, options, false);
+}
+
+Result detail::plan_keeping_clearance_errors(const Problem& problem, const MethodOptions& options) {
+  return plan_throwing(problem, options, true);
 }
 
 }  // namespace twolink

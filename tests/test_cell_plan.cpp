@@ -5,6 +5,7 @@
 // cannot keep clear of moving obstacles refuse them.
 #include <twolink/cell.hpp>
 #include <twolink/planner.hpp>
+#include <twolink/program.hpp>
 
 #include "support/input_error.hpp"
 
@@ -179,6 +180,53 @@ TEST(CellPlan, NoCellNoClearance) {
   const auto r = twolink::plan(p, with_method(Method::optimal));
   ASSERT_TRUE(r.status.ok());
   EXPECT_FALSE(r.min_clearance);
+}
+
+// A program of two moves on one branch: a short line that clears the fixture on
+// both branches, then the swing around the front that the positive elbow takes
+// through it. elbow: auto takes the negative branch for the whole program (the
+// post added below stands in the negative elbow's way in both moves).
+twolink::Program program_beside_fixture(const Problem& swing) {
+  Problem line = swing;
+  line.knots = {{0.50, 0.30}, {0.35, 0.3}};
+  twolink::Program program;
+  program.moves.push_back({line, 0.1, 0.0});
+  program.moves.push_back({swing, 0.0, 0.0});
+  return program;
+}
+
+TEST(CellPlan, ProgramAutoTakesTheBranchOnWhichEveryMoveClears) {
+  const auto program = program_beside_fixture(scara_beside_fixture(Elbow::automatic));
+  const auto r = twolink::plan(program, with_method(Method::optimal));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.problem.elbow, Elbow::negative);
+  EXPECT_TRUE(contains(r.elbow_choice, "took the negative branch")) << r.elbow_choice;
+  EXPECT_TRUE(contains(r.elbow_choice, "moves[1]")) << r.elbow_choice;
+  EXPECT_TRUE(contains(r.elbow_choice, "obstacle 'fixture'")) << r.elbow_choice;
+  ASSERT_TRUE(r.min_clearance);
+  EXPECT_GE(r.min_clearance->distance, 0.01);
+  EXPECT_LE(r.min_clearance->distance, sampled_minimum(r));
+  // On the positive branch alone the same program is infeasible, naming the move.
+  auto positive = program;
+  for (auto& m : positive.moves) m.problem.elbow = Elbow::positive;
+  const auto p = twolink::plan(positive, with_method(Method::optimal));
+  EXPECT_EQ(p.status.code, StatusCode::infeasible) << p.status.message;
+  EXPECT_TRUE(contains(p.status.message, "move 1")) << p.status.message;
+}
+
+TEST(CellPlan, ProgramNeitherBranchNamesWhatEachHits) {
+  Problem swing = scara_beside_fixture(Elbow::automatic);
+  swing.cell->obstacles.push_back({"post", CircleShape{{0.17, 0.2}, 0.05}, {}});
+  const auto program = program_beside_fixture(swing);
+  const auto r = twolink::plan(program, with_method(Method::optimal));
+  ASSERT_EQ(r.status.code, StatusCode::infeasible) << r.status.message;
+  EXPECT_FALSE(r.has_motion());
+  EXPECT_TRUE(contains(r.status.message, "neither branch keeps cell.clearance"))
+      << r.status.message;
+  EXPECT_TRUE(contains(r.status.message, "positive: moves[1]: obstacle 'fixture'"))
+      << r.status.message;
+  EXPECT_TRUE(contains(r.status.message, "negative: moves[0]: obstacle 'post'"))
+      << r.status.message;
 }
 
 }  // namespace

@@ -19,6 +19,11 @@ class ClearanceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Plans as twolink::plan does, except that a branch (problem.elbow positive or
+/// negative) that does not keep cell.clearance throws ClearanceError instead of
+/// returning an infeasible result: a program's elbow: auto then tries the other.
+Result plan_keeping_clearance_errors(const Problem& problem, const MethodOptions& options);
+
 /// [m] the bound between samples is refined until it lies within this of the
 /// least distance sampled: far below any clearance a cell keeps (millimetres).
 inline constexpr double kClearanceResolution = 1e-5;

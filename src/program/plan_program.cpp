@@ -58,8 +58,11 @@ bool same_payload(const Problem& a, const Problem& b) {
 }
 
 // Plans every move on one elbow branch and joins them; the moves of a chain of
-// blends are planned as one path and split again.
-Result plan_moves(const Program& program, const MethodOptions& options, Elbow elbow) {
+// blends are planned as one path and split again. `chosen`: the branch is
+// elbow: auto's try, so a move that does not keep cell.clearance on it throws
+// ClearanceError naming the move (the other branch is tried).
+Result plan_moves(const Program& program, const MethodOptions& options, Elbow elbow,
+                  bool chosen = false) {
   std::vector<detail::JoinPart> parts;
   double clock = 0.0;  // [s] program time: the moving obstacles' clock
   for (std::size_t k = 0; k < program.moves.size();) {
@@ -73,9 +76,11 @@ Result plan_moves(const Program& program, const MethodOptions& options, Elbow el
     const std::string item = last > k ? move_item(k) + " to " + move_item(last) : move_item(k);
     Result r;
     try {
-      r = plan(p, options);
+      r = chosen ? detail::plan_keeping_clearance_errors(p, options) : plan(p, options);
     } catch (const detail::PositionLimitError& e) {
       throw detail::PositionLimitError(item + ": " + e.what());
+    } catch (const detail::ClearanceError& e) {
+      throw detail::ClearanceError(item + ": " + e.what());
     } catch (const InputError& e) {
       throw InputError(item + ": " + e.what());
     }
@@ -151,19 +156,46 @@ Result plan(const Program& program, const MethodOptions& options) {
   const Elbow elbow = program.moves.front().problem.elbow;
   if (elbow != Elbow::automatic) return plan_moves(program, options, elbow);
   // One branch for the whole cycle: a change of branch between two moves would
-  // make the joint angles jump. Positive unless only negative keeps the limits.
+  // make the joint angles jump. Positive unless only negative keeps the position
+  // limits and the clearance of every move.
+  struct Hit {
+    std::string what;
+    bool position = false;  // limits.position (else cell.clearance)
+  };
+  Hit positive;
   try {
-    return plan_moves(program, options, Elbow::positive);
-  } catch (const detail::PositionLimitError& positive) {
-    try {
-      return plan_moves(program, options, Elbow::negative);
-    } catch (const detail::PositionLimitError& negative) {
-      throw InputError(
-          std::string("elbow: auto: neither branch keeps every move within limits.position; "
-                      "positive: ") +
-          positive.what() + "; negative: " + negative.what());
-    }
+    return plan_moves(program, options, Elbow::positive, true);
+  } catch (const detail::PositionLimitError& e) {
+    positive = {e.what(), true};
+  } catch (const detail::ClearanceError& e) {
+    positive = {e.what(), false};
   }
+  Hit negative;
+  try {
+    Result r = plan_moves(program, options, Elbow::negative, true);
+    r.elbow_choice = "elbow: auto took the negative branch: the positive one " +
+                     std::string(positive.position ? "leaves limits.position: "
+                                                   : "does not keep cell.clearance: ") +
+                     positive.what;
+    return r;
+  } catch (const detail::PositionLimitError& e) {
+    negative = {e.what(), true};
+  } catch (const detail::ClearanceError& e) {
+    negative = {e.what(), false};
+  }
+  if (positive.position && negative.position)
+    throw InputError(
+        "elbow: auto: neither branch keeps every move within limits.position; positive: " +
+        positive.what + "; negative: " + negative.what);
+  Result r;
+  r.method = options.method;
+  r.options = options;
+  r.problem = program.moves.front().problem;
+  r.status = {StatusCode::infeasible,
+              "elbow: auto: neither branch keeps cell.clearance and limits.position in every "
+              "move; positive: " +
+                  positive.what + "; negative: " + negative.what};
+  return r;
 }
 
 }  // namespace twolink
