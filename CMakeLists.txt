@@ -118,6 +118,7 @@ add_library(twolink
   src/optimal/plan_optimal.cpp
   src/optimal/entry.cpp
   src/optimal/st_legs.cpp
+  src/optimal/st_passing.cpp
   src/optimal/st_search.cpp
   src/optimal/st_moving.cpp
   src/result.cpp

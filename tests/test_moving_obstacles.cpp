@@ -204,7 +204,29 @@ TEST(MovingObstacles, DiscReachingTheArmAtRestAtTheStartMakesItLeaveAndWaitOnThe
   EXPECT_GT(r.cell_waits.front().s, 0.0);  // not at the start
 }
 
-// The planner against the brute force on the two-obstacle case above and on the
+// The first disc sweeps over the start at t = 0.25 s (the arm must leave at
+// once); the second crosses the line's middle at t = 0.2 s, just ahead of the
+// free plan. The best law of stops and waits takes 0.735 s; slowing down from
+// the start and passing just behind it, 0.688 s.
+const Disc kSweep{{{0.0, 0.325, -0.15}, {0.25, 0.45, -0.15}, {0.5, 0.575, -0.15}}};
+const Disc kJustAhead{{{0.0, 0.35, 0.0}, {2.0, 1.35, 0.0}}};
+
+TEST(MovingObstacles, ArmThatMustLeaveSlowsDownToPassBehindWithoutStopping) {
+  const Problem p = line_problem();
+  const Result free = plan_with(p, {});
+  ASSERT_LT(least_distance(free, {kSweep, kJustAhead}), kRequired);
+  const Result r = plan_with(p, obstacles({kSweep, kJustAhead}));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_GE(least_distance(r, {kSweep, kJustAhead}), kRequired);
+  EXPECT_TRUE(r.cell_waits.empty());
+  // It never stops between the ends, and is slower than the free plan.
+  for (double t = 0.05; t < r.duration - 0.05; t += 1e-3) EXPECT_GT(r.tip_speed(t), 1e-3) << t;
+  EXPECT_GT(r.duration, free.duration);
+  EXPECT_LT(r.duration, 0.70);  // stops and waits: 0.735 s
+  EXPECT_TRUE(r.checks.all_hold()) << r.status.message;
+}
+
+// The planner against the brute force on the two-obstacle cases above and on the
 // crossing: never slower beyond the brute force's grid, and clear.
 TEST(MovingObstacles, NeverSlowerThanABruteForceOnAFineGrid) {
   const Problem p = line_problem();
@@ -214,6 +236,7 @@ TEST(MovingObstacles, NeverSlowerThanABruteForceOnAFineGrid) {
       {Disc{{{0.0, 0.325, -0.15}, {0.25, 0.45, -0.15}, {0.5, 0.575, -0.15}}},
        Disc{{{0.0, 0.25, 0.05}, {1.0, 0.75, 0.05}}}},
       {Disc{{{0.0, 0.45, 0.30}, {1.2, 0.45, -0.30}}}},  // along the path, towards the arm
+      {kSweep, kJustAhead},
   };
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const auto& discs = cases[k];

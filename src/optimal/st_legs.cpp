@@ -81,6 +81,12 @@ const LegBuilder::Braking& LegBuilder::braking(std::size_t stop, std::size_t dow
   return b;
 }
 
+Interval LegBuilder::target(std::size_t last, std::size_t i) {
+  if (last >= stages_.stages()) return ws_.k[i];
+  const Braking& b = braking(last, i);
+  return i >= b.from ? b.reversed[last - i] : ws_.k[i];
+}
+
 std::optional<Leg> LegBuilder::leg(std::size_t first, std::size_t last) {
   const std::size_t n = stages_.stages();
   if (first >= last || last > n) return std::nullopt;

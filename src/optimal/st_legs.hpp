@@ -43,6 +43,13 @@ class LegBuilder {
   bool can_rest(std::size_t k) const;
   /// The leg, or nullopt when no law goes from `first` to rest at `last`.
   std::optional<Leg> leg(std::size_t first, std::size_t last);
+  /// `law` (a leg, or one this made from a leg) slowed down so that it reaches
+  /// grid point h no earlier than `t_min` [s] after its departure and does not
+  /// stop: x capped at the largest constant that is late enough before h, then
+  /// the greedy pass from there back up to `law`. Every stage's rows are checked;
+  /// nullopt when the capped law leaves one (the arm cannot cruise there) or
+  /// when law already reaches h that late.
+  std::optional<Leg> passing_behind(const Leg& law, std::size_t h, double t_min);
 
  private:
   // The braking sets ending at rest at a stop, computed down to `from`:
@@ -54,6 +61,9 @@ class LegBuilder {
     bool ok = false, merged = false, blocked = false;
   };
   const Braking& braking(std::size_t stop, std::size_t down_to);
+  // The set a leg ending at `last` must keep at grid point i (its braking set
+  // where that differs from the method's).
+  Interval target(std::size_t last, std::size_t i);
   double start_cap(std::size_t i) const;
 
   const StageConstraints& stages_;

@@ -35,6 +35,8 @@ constexpr double kDepartureStep = 1e-4;  // [s]
 // (a clear window of departures shorter than this between two departures too
 // close may be missed).
 constexpr double kDepartureScan = 5e-3;  // [s]
+// Delays (doubling) tried for a leg that slows down to pass behind an obstacle.
+constexpr int kMostPassings = 12;
 // Rests shorter than this are none.
 constexpr double kShortestWait = 1e-9;  // [s]
 // Legs timed before the search settles for the best law it has found: it
@@ -58,6 +60,7 @@ struct Node {
   double window_end;     // [s] it may rest until then
   int parent;            // node it came from, -1 at the start
   double depart_parent;  // [s] when it left the parent
+  int passing = -1;      // the law from the parent: a passing law (index), -1: the leg
 };
 
 // A grid point and a time interval in which no law the search accepts passes
@@ -117,6 +120,9 @@ class Search {
     return *windows_[a];
   }
   std::optional<double> earliest_departure(const Leg& l, double lo, double hi);
+  // The leg slowed down so that it leaves at `depart` and passes behind every
+  // obstacle it meets, arriving before `beat`: its index in passing_, or -1.
+  int pass_behind(const Leg& l, double depart, double beat);
   void add_conflict(const StHit& hit);
   // A lower bound on the arrival at the end of every law leaving stop a no
   // earlier than `arrive`: the free time from rest, and the conflicts.
@@ -134,6 +140,7 @@ class Search {
   std::vector<double> free_t_;      // [s] the free law's time at each grid point
   std::vector<std::optional<std::vector<Window>>> windows_;
   std::map<std::pair<std::size_t, std::size_t>, std::optional<Leg>> legs_cache_;
+  std::vector<Leg> passing_;  // the laws that slow down without stopping, of the nodes
   std::map<std::pair<std::size_t, int>, double> best_;  // earliest arrival per (stop, window)
   std::vector<Node> nodes_;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue_;
@@ -250,6 +257,52 @@ std::optional<double> Search::earliest_departure(const Leg& l, double lo, double
   }
 }
 
+int Search::pass_behind(const Leg& l, double depart, double beat) {
+  ++checks_;
+  const auto hit = check_leg(l, stages_, depart, c_);
+  if (!hit) return -1;
+  add_conflict(*hit);
+  // The grid point before the hit is passed `delay` later than the leg passes it:
+  // scanned from when that point is clear again, doubling, then bisected.
+  std::size_t h = l.first;
+  while (h + 1 <= l.last && stages_.grid(h + 1).s <= hit->s) ++h;
+  if (h <= l.first) return -1;
+  const double base = l.t[h - l.first];
+  const auto clear_law = [&](double delay) -> std::pair<std::optional<Leg>, bool> {
+    auto law = legs_.passing_behind(l, h, base + delay);
+    if (!law || depart + law->duration() >= beat) return {std::nullopt, false};
+    ++checks_;
+    const auto again = check_leg(*law, stages_, depart, c_);
+    if (again) add_conflict(*again);
+    return {std::move(law), !again};
+  };
+  double too_close = 0.0;
+  double delay = std::max(blocked_until(hit->s, hit->t, c_) - hit->t, kDepartureStep);
+  std::optional<Leg> best;
+  for (int k = 0; k < kMostPassings && checks_ <= kMostLegChecks; ++k, delay *= 2.0) {
+    auto [law, clear] = clear_law(delay);
+    if (!law) return -1;  // slower than waiting, or it cannot cruise
+    if (clear) {
+      best = std::move(law);
+      break;
+    }
+    too_close = delay;
+  }
+  if (!best) return -1;
+  while (delay - too_close > kDepartureStep && checks_ <= kMostLegChecks) {
+    const double mid = 0.5 * (too_close + delay);
+    auto [law, clear] = clear_law(mid);
+    if (law && clear) {
+      best = std::move(law);
+      delay = mid;
+    } else {
+      too_close = mid;
+    }
+  }
+  passing_.push_back(std::move(*best));
+  return static_cast<int>(passing_.size() - 1);
+}
+
 void Search::expand(int index) {
   const Node node = nodes_[static_cast<std::size_t>(index)];
   const double base = node.arrive - free_t_[stops_[node.stop]];
@@ -272,10 +325,22 @@ void Search::time_edge(const Item& item) {
     hi = std::min(hi, w.end - d);
     if (lo > hi) return;
   }
-  const auto depart = earliest_departure(*l, lo, hi);
+  auto depart = earliest_departure(*l, lo, hi);
   if (parent.parent < 0 && to_goal && item.window < 0) bound_ = depart ? *depart + d : kInf;
+  double arrive = depart ? *depart + d : kInf;
+  // Where the leg cannot leave within its rest window (an obstacle comes to the
+  // stop), it may leave at once and slow down to pass behind one further on.
+  // (Where it may wait, waiting is never slower: it passes the obstacle as late,
+  // at the leg's full speed.)
+  int passing = -1;
+  if (item.window < 0 && !depart) {
+    passing = pass_behind(*l, lo, arrive);
+    if (passing >= 0) {
+      depart = lo;
+      arrive = lo + passing_[static_cast<std::size_t>(passing)].duration();
+    }
+  }
   if (!depart) return;
-  const double arrive = *depart + d;
   int window = -1;
   double end = arrive;  // no window: it leaves at once
   if (ws)
@@ -296,7 +361,7 @@ void Search::time_edge(const Item& item) {
       it->second = arrive;
     }
   }
-  nodes_.push_back({item.target, arrive, end, item.node, *depart});
+  nodes_.push_back({item.target, arrive, end, item.node, *depart, passing});
   const int id = static_cast<int>(nodes_.size() - 1);
   if (to_goal && (best_goal_ < 0 || arrive < nodes_[static_cast<std::size_t>(best_goal_)].arrive))
     best_goal_ = id;
@@ -345,7 +410,8 @@ StLaw Search::assemble(int goal_node) const {
   for (int k = goal_node; nodes_[static_cast<std::size_t>(k)].parent >= 0;) {
     const Node& n = nodes_[static_cast<std::size_t>(k)];
     const Node& p = nodes_[static_cast<std::size_t>(n.parent)];
-    const Leg& l = *legs_cache_.at({p.stop, n.stop});
+    const Leg& l = n.passing >= 0 ? passing_[static_cast<std::size_t>(n.passing)]
+                                  : *legs_cache_.at({p.stop, n.stop});
     std::copy(l.x.begin(), l.x.end(), law.x.begin() + static_cast<std::ptrdiff_t>(l.first));
     if (n.depart_parent - p.arrive > kShortestWait)
       law.waits.push_back({l.first, p.arrive, n.depart_parent});

@@ -3,7 +3,10 @@
 // (path-velocity decomposition, Kant and Zucker 1986). The laws searched are
 // built from the method's own passes: the greedy law from rest (or the start
 // speed) at a stop, braking to rest at the next stop (a backward pass of
-// controllable sets ending at rest there), with a wait at each stop. A search
+// controllable sets ending at rest there), with a wait at each stop; where an
+// obstacle comes to a stop before the leg may leave, the leg leaves at once and
+// slows down (a constant-speed cap up to a point it passes late enough) to pass
+// behind an obstacle further on. A search
 // over stops and their free time windows (safe-interval A*, the remaining free
 // time from rest as its heuristic) takes the earliest arrival at the end; every
 // law it takes is certified clear between samples by Lipschitz bounds.
