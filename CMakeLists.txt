@@ -196,8 +196,8 @@ if(TWOLINK_BUILD_APP OR TWOLINK_BUILD_TESTS OR TWOLINK_BUILD_BENCHMARKS OR TWOLI
 
   # The viewer page (viewer/): assembled and embedded at build time, again whenever one
   # of its files changes. Every file page.html includes must be listed here.
-  set(TWOLINK_VIEWER_FILES page.html viewer.css js/data.js js/plane.js js/plots.js js/main.js
-      vendor/uplot/uPlot.iife.min.js vendor/uplot/uPlot.min.css)
+  set(TWOLINK_VIEWER_FILES page.html viewer.css js/data.js js/cell.js js/plane.js js/plots.js
+      js/main.js vendor/uplot/uPlot.iife.min.js vendor/uplot/uPlot.min.css)
   list(TRANSFORM TWOLINK_VIEWER_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/
        OUTPUT_VARIABLE TWOLINK_VIEWER_PATHS)
   add_custom_command(

@@ -165,7 +165,11 @@ PlanFolder read_plan_folder(const fs::path& dir) {
   if (summary.has("/cell") && summary.at("/cell").is_object()) {
     // JSON is YAML: the cell as summary.json holds it reads as the `cell:` keys.
     const detail::Reader r(summary.file + " /cell");
-    p.cell = detail::read_cell(r, YAML::Load(summary.at("/cell").dump()));
+    // Beside the keys, what the plan found for moving obstacles: not part of the cell.
+    json keys = summary.at("/cell");
+    keys.erase("waits");
+    keys.erase("delay_s");
+    p.cell = detail::read_cell(r, YAML::Load(keys.dump()));
   }
   if (lists(files, pf::kInitialTrajectory)) p.initial = table(dir, pf::kInitialTrajectory);
   if (lists(files, pf::kIterations)) p.iterations = table(dir, pf::kIterations);

@@ -6,6 +6,7 @@
 #include <twolink/io/plan_folder.hpp>
 #include <twolink/io/plan_folder_reader.hpp>
 
+#include <twolink/cell.hpp>
 #include <twolink/types.hpp>
 
 #include <fmt/format.h>
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <variant>
 #include <vector>
 
 namespace twolink::io {
@@ -184,6 +186,58 @@ json limits_of(const Summary& s, const PlanFolder& p) {
   return limits;
 }
 
+json pair_json(const Vec2& v) { return json::array({v[0], v[1]}); }
+
+// The cell as the page draws it (viewer/README.md): the bodies' radii, the required
+// clearance, each obstacle's shape and motion law (the page evaluates it as
+// ObstacleMotion::offset_at does), and what the plan found: the closest approach
+// and, with moving obstacles, the rests.
+json cell_of(const Summary& s, const Cell& cell) {
+  json obstacles = json::array();
+  for (const Obstacle& o : cell.obstacles) {
+    json j = {{"name", o.name}};
+    if (const auto* circle = std::get_if<CircleShape>(&o.shape)) {
+      j["circle"] = {{"center", pair_json(circle->center)}, {"radius", circle->radius}};
+    } else {
+      json points = json::array();
+      for (const Vec2& p : std::get<PolygonShape>(o.shape)) points.push_back(pair_json(p));
+      j["polygon"] = points;
+    }
+    if (o.motion && o.motion->velocity)
+      j["motion"] = {{"velocity", pair_json(*o.motion->velocity)}};
+    if (o.motion && !o.motion->velocity) j["motion"] = {{"waypoints", o.motion->waypoints}};
+    obstacles.push_back(j);
+  }
+  json out = {{"link_radius", pair_json(cell.link_radius)},
+              {"tool_radius", cell.tool()},
+              {"clearance", cell.clearance},
+              {"obstacles", obstacles},
+              {"min_clearance", nullptr}};
+  if (s.find("/final/min_clearance")) {
+    const std::string at = "/final/min_clearance";
+    out["min_clearance"] = {{"distance", s.number(at + "/distance")},
+                            {"obstacle", s.string(at + "/obstacle")},
+                            {"body", s.string(at + "/body")},
+                            {"t", s.number(at + "/t")},
+                            {"s", s.number(at + "/s")}};
+  }
+  if (const json* waits = s.find("/cell/waits")) {
+    if (!waits->is_array()) throw InputError(s.file + ": /cell/waits is not a list");
+    out["waits"] = json::array();
+    for (std::size_t k = 0; k < waits->size(); ++k) {
+      const std::string at = "/cell/waits/" + std::to_string(k);
+      const double from = s.number(at + "/t_start");
+      const double to = s.number(at + "/t_end");
+      if (!(to >= from))
+        throw InputError(
+            fmt::format("{}: {}/t_end = {} s is before t_start = {} s", s.file, at, to, from));
+      out["waits"].push_back({{"t_start", from}, {"t_end", to}, {"s", s.number(at + "/s")}});
+    }
+    out["delay_s"] = s.number("/cell/delay_s");
+  }
+  return out;
+}
+
 // JSON inside a <script> element: "</script>" would end it early and "<!--" change
 // how the rest is parsed, and no string may spell an http(s):// address. '<' and '/'
 // occur only inside strings, where "\u003c" and "\/" are the same characters.
@@ -240,6 +294,10 @@ std::string viewer_data_json(const fs::path& dir, const std::string& title) {
     samples["columns"][std::string(name)] = column(p.trajectory.col(name), true);
   for (auto name : kFloat32Columns)
     samples["columns"][std::string(name)] = column(p.trajectory.col(name), false);
+  const auto& header = p.trajectory.header;
+  if (std::find(header.begin(), header.end(), pf::kClearanceColumn) != header.end())
+    samples["columns"][std::string(pf::kClearanceColumn)] =
+        column(p.trajectory.col(pf::kClearanceColumn), true);  // state() shows it exactly
   const auto& profile = p.trajectory.col("profile_speed");
   if (p.has_profile ||
       std::any_of(profile.begin(), profile.end(), [](double v) { return std::isfinite(v); }))
@@ -261,6 +319,7 @@ std::string viewer_data_json(const fs::path& dir, const std::string& title) {
   data["binding"] = binding_limit(s, p.trajectory);
   data["knots"] = {{"t", p.knots.col("t")}, {"y", p.knots.col("y")}, {"z", p.knots.col("z")}};
   data["samples"] = samples;
+  if (p.cell) data["cell"] = cell_of(s, *p.cell);
   // `twolink simulate DIR` leaves the executed motion beside the plan: a ghost arm.
   if (fs::is_regular_file(dir / "simulation.csv")) {
     const CsvColumns sim = read_csv_columns(dir / "simulation.csv", kSimulationCsvHeader);

@@ -4,6 +4,7 @@
 // (`view`, `plan --view`, bad folders refused with one error line and nothing
 // written); tests/browser/ checks it in a real browser.
 #include "support/cli_fixture.hpp"
+#include "support/viewer_page.hpp"
 
 #include <twolink/io/config.hpp>
 #include <twolink/io/csv.hpp>
@@ -32,56 +33,13 @@ using nlohmann::json;
 using namespace twolink;
 using test::cli::contains;
 
-// The page's data element, as io/viewer.cpp writes it.
-constexpr std::string_view kDataOpen = R"(<script id="twolink-data" type="application/json">)";
 // The bound for a 60 s plan at the default output rate (100 Hz).
 constexpr std::size_t kMaxPageBytes = 3'000'000;
 
-// Base64 decoding written independently of the writer's encoder.
-std::string from_base64(const std::string& text) {
-  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  std::uint32_t buffer = 0;
-  int bits = 0;
-  for (char c : text) {
-    if (c == '=') break;
-    const auto v = alphabet.find(c);
-    EXPECT_NE(v, std::string::npos) << "not base64: " << c;
-    buffer = buffer << 6U | static_cast<std::uint32_t>(v);
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out.push_back(static_cast<char>((buffer >> bits) & 0xffU));
-    }
-  }
-  return out;
-}
-
-// A column's values, read back from little-endian bytes.
-std::vector<double> decode(const json& column) {
-  const std::string bytes = from_base64(column.at("base64").get<std::string>());
-  const bool f64 = column.at("dtype") == "float64";
-  const std::size_t size = f64 ? 8 : 4;
-  EXPECT_EQ(bytes.size() % size, 0u);
-  std::vector<double> values;
-  for (std::size_t i = 0; i + size <= bytes.size(); i += size) {
-    std::uint64_t bits = 0;
-    for (std::size_t k = 0; k < size; ++k)
-      bits |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[i + k])) << (8 * k);
-    values.push_back(f64 ? std::bit_cast<double>(bits)
-                         : std::bit_cast<float>(static_cast<std::uint32_t>(bits)));
-  }
-  return values;
-}
-
-json embedded_data(const std::string& html) {
-  const auto open = html.find(kDataOpen);
-  EXPECT_NE(open, std::string::npos);
-  const auto from = open + kDataOpen.size();
-  const auto close = html.find("</script>", from);
-  EXPECT_NE(close, std::string::npos);
-  return json::parse(html.substr(from, close - from));
-}
+using test::viewer::decode;
+using test::viewer::embedded_data;
+using test::viewer::from_base64;
+using test::viewer::kDataOpen;
 
 fs::path fresh_dir(const std::string& tag) {
   fs::path dir =
@@ -313,6 +271,88 @@ TEST(Viewer, OutputThatIsAFolderIsRefused) {
   }
   EXPECT_FALSE(fs::exists(dir / "viewer.html"));
   fs::remove_all(dir);
+}
+
+// ---- the cell ------------------------------------------------------------------
+
+const fs::path kCellExamples = test::cli::kSourceDir / "examples" / "cell";
+
+fs::path cell_folder(const std::string& example) {
+  return write_plan(io::load_config_file((kCellExamples / (example + ".yaml")).string()), example);
+}
+
+// The conveyor's cell as the page gets it: its radii, clearance, shapes and motion
+// laws, the closest approach and the waits of summary.json, and trajectory.csv's
+// clearance column exactly (float64).
+TEST(Viewer, CellPlanCarriesTheCellItsWaitsAndTheClearanceColumn) {
+  const fs::path dir = cell_folder("conveyor");
+  const json data = embedded_data(io::viewer_html(dir));
+  const json summary = json::parse(test::cli::read_text(dir / "summary.json"));
+  ASSERT_TRUE(data.contains("cell"));
+  const json& cell = data["cell"];
+  EXPECT_EQ(cell["link_radius"], json::array({0.03, 0.025}));
+  EXPECT_EQ(cell["tool_radius"], 0.04);
+  EXPECT_EQ(cell["clearance"], 0.01);
+  ASSERT_EQ(cell["obstacles"].size(), 2u);
+  EXPECT_EQ(cell["obstacles"][0], json::parse(R"({"name": "fixture",
+      "circle": {"center": [0.45, -0.3], "radius": 0.04}})"));
+  EXPECT_EQ(cell["obstacles"][1], json::parse(R"({"name": "part",
+      "circle": {"center": [0.15, -0.05], "radius": 0.03},
+      "motion": {"waypoints": [[0.0, 0.0, 0.0], [2.0, 0.0, 1.0]]}})"));
+  EXPECT_EQ(cell["min_clearance"], summary["final"]["min_clearance"]);
+  ASSERT_EQ(cell["waits"].size(), 1u);  // the arm rests once for the part
+  EXPECT_EQ(cell["waits"], summary["cell"]["waits"]);
+  EXPECT_EQ(cell["delay_s"], summary["cell"]["delay_s"]);
+  const io::CsvColumns csv =
+      io::read_csv_columns(dir / "trajectory.csv", pf::kCellTrajectory.header);
+  EXPECT_EQ(data["samples"]["columns"]["clearance"]["dtype"], "float64");
+  EXPECT_EQ(decode(data["samples"]["columns"]["clearance"]), csv.col("clearance"));
+  fs::remove_all(dir);
+}
+
+// A static cell with a polygon: no waits, no delay; a plan without a cell has no
+// cell entry and no clearance column.
+TEST(Viewer, StaticCellHasNoWaitsAndAPlainPlanNoCell) {
+  const fs::path dir = cell_folder("scara_fixture");
+  const json cell = embedded_data(io::viewer_html(dir))["cell"];
+  EXPECT_EQ(cell["obstacles"][1]["name"], "wall");
+  EXPECT_EQ(cell["obstacles"][1]["polygon"],
+            json::parse("[[0.56, -0.2], [0.6, -0.2], [0.6, 0.2], [0.56, 0.2]]"));
+  EXPECT_FALSE(cell["obstacles"][1].contains("motion"));
+  EXPECT_FALSE(cell.contains("waits"));
+  EXPECT_FALSE(cell.contains("delay_s"));
+  fs::remove_all(dir);
+  const fs::path plain = paper_folder(Method::optimal);
+  const json data = embedded_data(io::viewer_html(plain));
+  EXPECT_FALSE(data.contains("cell"));
+  EXPECT_FALSE(data["samples"]["columns"].contains("clearance"));
+  fs::remove_all(plain);
+}
+
+// A cell in summary.json that does not parse: the file and the key named, no page.
+TEST(Viewer, MalformedCellIsRefusedNamingTheFileAndTheKey) {
+  const auto refused = [](const std::function<void(json&)>& edit,
+                          const std::vector<std::string>& needles) {
+    const fs::path dir = cell_folder("conveyor");
+    json summary = json::parse(test::cli::read_text(dir / "summary.json"));
+    edit(summary);
+    test::cli::write_text(dir / "summary.json", summary.dump());
+    const std::string message = message_of(dir);
+    for (const auto& needle : needles) EXPECT_TRUE(contains(message, needle)) << message;
+    EXPECT_THROW(io::write_viewer(dir), InputError);
+    EXPECT_FALSE(fs::exists(dir / "viewer.html"));
+    fs::remove_all(dir);
+  };
+  refused([](json& s) { s["cell"]["obstacles"][1]["circle"]["radius"] = -0.03; },
+          {"summary.json /cell", "obstacle 'part' circle.radius", "-0.03"});
+  refused([](json& s) { s["cell"]["link_radius"] = "wide"; },
+          {"summary.json /cell", "cell.link_radius"});
+  refused([](json& s) { s["cell"]["obstacles"][1]["motion"]["waypoints"][1][0] = -1.0; },
+          {"summary.json /cell", "obstacle 'part' motion.waypoints[1]", "must increase"});
+  refused([](json& s) { s["cell"]["waits"][0]["t_end"] = "later"; },
+          {"summary.json", "/cell/waits/0/t_end", "not a finite number"});
+  refused([](json& s) { s["cell"]["waits"][0]["t_end"] = 0.0; },
+          {"summary.json", "/cell/waits/0/t_end = 0 s is before t_start"});
 }
 
 // ---- the command line ----------------------------------------------------------

@@ -9,6 +9,7 @@
   const count = samples.t.length;
   const duration = data.duration;
   const speeds = [0.1, 0.25, 0.5, 1, 2, 5, 10];
+  const cell = data.cell || null;
 
   // A simulated run, drawn as a ghost arm with its own tip path.
   let simulation = null;
@@ -36,6 +37,13 @@
       const which = b.joint ? `${b.quantity} of joint ${b.joint}` : b.quantity;
       parts.push(`binding limit: ${which} at ${(100 * b.ratio).toFixed(1)} % (t = ${b.t.toFixed(2)} s)`);
     }
+    const near = cell && cell.min_clearance;
+    if (near)
+      parts.push(`closest ${near.distance.toFixed(4)} m: ${near.body} to '${near.obstacle}' ` +
+        `(t = ${near.t.toFixed(2)} s)`);
+    if (cell && cell.waits && cell.waits.length)
+      parts.push(`${cell.waits.length} wait(s) for moving obstacles, ` +
+        `${cell.delay_s.toFixed(3)} s later than without them`);
     document.getElementById("facts").textContent = parts.join(" \u00b7 ");
     const status = document.getElementById("status");
     const ok = data.status.code === "ok";
@@ -51,7 +59,13 @@
       [c.knot, "knots"], [c.reach, "reach"]];
     if (data.binding) items.push([c.binding, "pose of the binding limit"]);
     if (simulation) items.push([c.ghost, data.simulation.label || "simulation"]);
-    if (data.cell && data.cell.obstacles) items.push([c.obstacleEdge, "obstacles"]);
+    if (cell) {
+      const k = TwolinkCell.colors;
+      items.push([k.obstacleEdge, "obstacles"]);
+      if (cell.clearance > 0) items.push([k.clearance, "required clearance"]);
+      items.push([k.body, "link capsules, tool"], [k.tooClose, "closer than required"]);
+      if (cell.waits && cell.waits.length) items.push([TwolinkPlots.waitColor, "waits (plots)"]);
+    }
     const box = document.getElementById("plane-legend");
     for (const [color, label] of items) {
       const item = document.createElement("span");
@@ -74,18 +88,25 @@
 
   let current = TwolinkData.stateAt(samples, data.arm, 0);
   let ghost = null;
+  // The plan's least distance to the obstacles at the sample nearest to the current
+  // time (trajectory.csv's clearance column), and whether it is below the required one.
+  const clearanceNow = () => (samples.clearance ? samples.clearance[current.index] : null);
+  const tooClose = () => clearanceNow() !== null && clearanceNow() < cell.clearance;
   let playing = false;
   let lastFrame = null;
 
   function render() {
-    plane.draw(current, ghost);
+    plane.draw(current, ghost, tooClose());
     plots.show(current.t);
     slider.value = String(current.t);
     timeLabel.textContent = `t = ${current.t.toFixed(3)} s / ${duration.toFixed(3)} s`;
     const f = (v) => (Number.isFinite(v) ? v.toFixed(4) : "-");
     readout.textContent = `phi = (${f(current.phi[0])}, ${f(current.phi[1])}) rad   ` +
       `dphi = (${f(current.dphi[0])}, ${f(current.dphi[1])}) rad/s   ` +
-      `tip = (${f(current.tip[0])}, ${f(current.tip[1])}) m`;
+      `tip = (${f(current.tip[0])}, ${f(current.tip[1])}) m` +
+      (clearanceNow() === null ? "" : `   clearance = ${f(clearanceNow())} m` +
+        (tooClose() ? ` < ${f(cell.clearance)} m required` : ""));
+    readout.className = tooClose() ? "bad" : "";
   }
 
   // The state changes at once (state() tells it); the drawing follows at the next
@@ -186,6 +207,10 @@
       dphi: current.dphi.slice(),
       playing,
       ghost: ghost ? { phi: ghost.phi.slice() } : null,
+      obstacles: cell ? cell.obstacles.map((o) => ({
+        name: o.name, offset: TwolinkCell.offsetAt(o.motion, current.t) })) : [],
+      clearance: clearanceNow(),
+      tooClose: tooClose(),
     }),
   };
 

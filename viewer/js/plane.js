@@ -1,6 +1,6 @@
 // The y-z plane on a canvas: reach circle, knots, the planned tip path, the arm at
 // the current time with its trace, the pose of the binding limit and, where the
-// data has them, a simulated (ghost) arm and the obstacles of a cell.
+// data has them, a simulated (ghost) arm and the cell (js/cell.js).
 "use strict";
 
 const TwolinkPlane = (() => {
@@ -17,8 +17,6 @@ const TwolinkPlane = (() => {
     tip: "#d62728",
     binding: "rgba(255, 127, 14, 0.55)",
     ghost: "rgba(120, 120, 120, 0.55)",
-    obstacle: "rgba(214, 39, 40, 0.18)",
-    obstacleEdge: "rgba(214, 39, 40, 0.7)",
   };
 
   // A step of 1, 2 or 5 times a power of ten giving about `count` grid lines over `span`.
@@ -29,38 +27,20 @@ const TwolinkPlane = (() => {
     return 10 * power;
   }
 
-  // Obstacle outline points at `time` (moving ones follow their offsets).
-  function obstacleShape(o, time) {
-    let dy = 0;
-    let dz = 0;
-    if (o.motion && o.motion.t && o.motion.t.length >= 2) {
-      const ys = o.motion.offset.map((p) => p[0]);
-      const zs = o.motion.offset.map((p) => p[1]);
-      dy = TwolinkData.lerpAt(o.motion.t, ys, time);
-      dz = TwolinkData.lerpAt(o.motion.t, zs, time);
-    }
-    if (o.circle) return { circle: [o.circle.center[0] + dy, o.circle.center[1] + dz, o.circle.radius] };
-    return { polygon: (o.polygon || []).map((p) => [p[0] + dy, p[1] + dz]) };
-  }
-
   class Plane {
     constructor(canvas, data, samples, simulation) {
       this.canvas = canvas;
       this.data = data;
       this.samples = samples;
       this.simulation = simulation;
-      this.obstacles = (data.cell && data.cell.obstacles) || [];
+      this.cell = data.cell || null;
       const reach = data.arm.l1 + data.arm.l2;
       let lo = [-reach, -reach];
       let hi = [reach, reach];
-      for (const o of this.obstacles) {
-        const s = obstacleShape(o, 0);
-        const pts = s.circle ? [[s.circle[0] - s.circle[2], s.circle[1] - s.circle[2]],
-          [s.circle[0] + s.circle[2], s.circle[1] + s.circle[2]]] : s.polygon;
-        for (const p of pts) {
-          lo = [Math.min(lo[0], p[0]), Math.min(lo[1], p[1])];
-          hi = [Math.max(hi[0], p[0]), Math.max(hi[1], p[1])];
-        }
+      if (this.cell) {
+        const [clo, chi] = TwolinkCell.bounds(this.cell, 0, data.duration);
+        lo = [Math.min(lo[0], clo[0]), Math.min(lo[1], clo[1])];
+        hi = [Math.max(hi[0], chi[0]), Math.max(hi[1], chi[1])];
       }
       const margin = 0.06 * Math.max(hi[0] - lo[0], hi[1] - lo[1]);
       this.lo = [lo[0] - margin, lo[1] - margin];
@@ -208,37 +188,15 @@ const TwolinkPlane = (() => {
       return p2;
     }
 
-    drawObstacles(g, time) {
-      for (const o of this.obstacles) {
-        const s = obstacleShape(o, time);
-        g.fillStyle = colors.obstacle;
-        g.strokeStyle = colors.obstacleEdge;
-        g.lineWidth = 1.5;
-        g.beginPath();
-        if (s.circle) {
-          const [x, z] = this.px(s.circle[0], s.circle[1]);
-          g.arc(x, z, s.circle[2] * this.scale, 0, 2 * Math.PI);
-        } else {
-          s.polygon.forEach((p, k) => {
-            const [x, z] = this.px(p[0], p[1]);
-            if (k === 0) g.moveTo(x, z);
-            else g.lineTo(x, z);
-          });
-          g.closePath();
-        }
-        g.fill();
-        g.stroke();
-      }
-    }
-
-    // One frame: the arm in `state` (from TwolinkData.stateAt), `ghost` a second arm or null.
-    draw(state, ghost) {
+    // One frame: the arm in `state` (from TwolinkData.stateAt), `ghost` a second arm or
+    // null; `tooClose` marks the arm's bodies (closer than the cell's clearance).
+    draw(state, ghost, tooClose) {
       if (!this.background) this.drawBackground();
       const g = this.canvas.getContext("2d");
       g.setTransform(1, 0, 0, 1, 0, 0);
       g.drawImage(this.background, 0, 0);
       g.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
-      this.drawObstacles(g, state.t);
+      if (this.cell) TwolinkCell.drawObstacles(g, this, this.cell, state.t);
       // The trace so far: the samples up to the current time, then the tip itself.
       const s = this.samples;
       const last = TwolinkData.interval(s.t, state.t) + (state.t >= s.t[s.t.length - 1] ? 1 : 0);
@@ -253,6 +211,8 @@ const TwolinkPlane = (() => {
       const [tx, tz] = this.px(state.tip[0], state.tip[1]);
       g.lineTo(tx, tz);
       g.stroke();
+      if (this.cell)
+        TwolinkCell.drawBodies(g, this, this.data.arm, this.cell, state.phi, tooClose);
       if (ghost) this.drawArm(g, ghost.phi, colors.ghost, "rgba(255,255,255,0.6)", 5);
       this.drawArm(g, state.phi, colors.link, colors.joint, 7);
       g.beginPath();

@@ -1,12 +1,14 @@
 // The time plots (uPlot): joint angles, velocities, accelerations, jerks, torques and
 // the tip speed with their limits, one cursor at the current time in every plot,
 // hover values in the legends (synchronised), click to seek; where the data has
-// them, program moves, dwells and corners on the time axis and a clearance plot.
+// them, program moves, dwells, corners and a cell's waits on the time axis and a
+// clearance plot.
 "use strict";
 
 const TwolinkPlots = (() => {
   const jointColors = ["#1f77b4", "#2ca02c"];
   const capColor = "rgba(214, 39, 40, 0.85)";
+  const waitColor = "rgba(140, 86, 75, 0.16)";
   const format = (v) => {
     if (v == null || Number.isNaN(v)) return "-";
     return v !== 0 && Math.abs(v) < 1e-3 ? v.toExponential(2) : v.toPrecision(4);
@@ -41,12 +43,11 @@ const TwolinkPlots = (() => {
       speed.push({ label: "profile", values: withGaps(s.profile_speed), color: "#000", dash: [6, 4] });
     list.push({ key: "speed", title: "tip speed [m/s]", series: speed,
       limits: L.speed != null ? [{ values: [L.speed], color: capColor }] : [] });
-    if (data.cell && data.cell.clearance) {
-      const c = TwolinkData.decodeTable(data.cell.clearance);
-      list.push({ key: "clearance", title: "clearance [m]", x: c.t,
-        series: [{ label: "clearance", values: c.clearance, color: "#8c564b" }],
-        limits: [{ values: [0], color: capColor }] });
-    }
+    // The least distance of the arm's bodies to the obstacles, the required one dashed.
+    if (data.cell && s.clearance)
+      list.push({ key: "clearance", title: "clearance [m]",
+        series: [{ label: "clearance", values: s.clearance, color: "#8c564b" }],
+        limits: [{ values: [data.cell.clearance], color: capColor }] });
     return list;
   }
 
@@ -64,6 +65,11 @@ const TwolinkPlots = (() => {
       if (m.kind !== "dwell") continue;
       g.fillStyle = "rgba(127, 127, 127, 0.12)";
       g.fillRect(xAt(m.t_from), top, xAt(m.t_to) - xAt(m.t_from), height);
+    }
+    // Where the arm rests for a moving obstacle.
+    for (const w of (data.cell && data.cell.waits) || []) {
+      g.fillStyle = waitColor;
+      g.fillRect(xAt(w.t_start), top, xAt(w.t_end) - xAt(w.t_start), height);
     }
     g.lineWidth = px;
     for (const m of data.moves || []) {
@@ -194,5 +200,5 @@ const TwolinkPlots = (() => {
     }
   }
 
-  return { Plots };
+  return { Plots, waitColor };
 })();
