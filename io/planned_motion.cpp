@@ -106,7 +106,12 @@ PlannedMotion read_planned_motion(const fs::path& dir) {
   if (const auto range = optional_pair(summary, "/payload_range", summary_file))
     m.payload_range = std::array<double, 2>{(*range)[0], (*range)[1]};
   m.duration = number(summary, "/final/tf", summary_file);
-  if (const auto& cell = summary.value("cell", json()); cell.is_object()) m.cell = cell.dump();
+  if (json cell = summary.value("cell", json()); cell.is_object()) {
+    // Beside the keys, what the plan found for moving obstacles: not part of the cell.
+    cell.erase("waits");
+    cell.erase("delay_s");
+    m.cell = cell.dump();
+  }
   // The joint conventions the waypoints are written in (identity for older folders).
   if (summary.contains(json::json_pointer("/ros/joints"))) {
     for (int j = 0; j < 2; ++j) {

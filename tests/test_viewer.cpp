@@ -380,6 +380,18 @@ TEST_F(Cli, ViewWritesThePageOfAnExistingPlanFolder) {
   EXPECT_TRUE(fs::is_regular_file(work_ / "page.html"));
 }
 
+// summary.json's cell.waits and cell.delay_s (moving obstacles) are results beside the
+// cell's keys: `plan --view` and `check` read the folder back (both once refused them).
+TEST_F(Cli, PlanWithMovingObstaclesIsViewedAndChecked) {
+  const std::string conveyor = (kCellExamples / "conveyor.yaml").string();
+  const test::cli::Result r = run({"plan", conveyor, "-o", "out", "--view", "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(embedded_data(test::cli::read_text(out() / "viewer.html"))["cell"]["waits"].size(), 1u);
+  const test::cli::Result check = run({"check", "out"});
+  EXPECT_EQ(check.code, 0) << check.err;
+  EXPECT_TRUE(contains(check.out, "obstacle 'part'")) << check.out;
+}
+
 TEST_F(Cli, ViewRefusesBadFoldersWithOneErrorLine) {
   expect_invalid({"view", "missing"}, {"'missing'", "no such folder"});
   fs::create_directories(work_ / "notaplan");
