@@ -351,8 +351,11 @@ TEST(Viewer, MalformedCellIsRefusedNamingTheFileAndTheKey) {
           {"summary.json /cell", "obstacle 'part' motion.waypoints[1]", "must increase"});
   refused([](json& s) { s["cell"]["waits"][0]["t_end"] = "later"; },
           {"summary.json", "/cell/waits/0/t_end", "not a finite number"});
-  refused([](json& s) { s["cell"]["waits"][0]["t_end"] = 0.0; },
-          {"summary.json", "/cell/waits/0/t_end = 0 s is before t_start"});
+  refused(
+      [](json& s) {
+        s["cell"]["waits"][0]["t_end"] = s["cell"]["waits"][0]["t_start"].get<double>() - 0.1;
+      },
+      {"summary.json", "/cell/waits/0/t_end = ", "s is before t_start"});
 }
 
 // ---- the command line ----------------------------------------------------------

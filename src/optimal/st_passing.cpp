@@ -17,8 +17,8 @@ constexpr int kCapSteps = 60;
 constexpr double kRowSlack = 1e-9;
 
 // [s] from grid point `from` to `to` of `x` (given from `first` on), each x capped at `cap`.
-double capped_time(const StageConstraints& stages, const std::vector<double>& x,
-                   std::size_t first, std::size_t to, double cap) {
+double capped_time(const StageConstraints& stages, const std::vector<double>& x, std::size_t first,
+                   std::size_t to, double cap) {
   double t = 0.0;
   for (std::size_t i = first; i < to; ++i) {
     const double speed =
@@ -33,8 +33,7 @@ bool rows_hold(const Rows& rows, int count, double u, double x) {
   for (int r = 0; r < count; ++r) {
     const Row& row = rows[static_cast<std::size_t>(r)];
     const double v = row.a * u + row.b * x;
-    const double slack =
-        kRowSlack * std::max({1.0, std::abs(row.a * u), std::abs(row.b * x)});
+    const double slack = kRowSlack * std::max({1.0, std::abs(row.a * u), std::abs(row.b * x)});
     if (v < row.lo - slack || v > row.hi + slack) return false;
   }
   return true;
@@ -69,8 +68,8 @@ std::optional<Leg> LegBuilder::passing_behind(const Leg& law, std::size_t h, dou
     const Interval next = target(last, i + 1);
     const int count = stages_.rows(i, next, rows);
     const double d = stages_.step(i);
-    out.x[j + 1] = std::min({out.x[j] + 2.0 * d * max_u(rows, count, out.x[j], d),
-                             law.x[j + 1], next.hi});
+    out.x[j + 1] =
+        std::min({out.x[j] + 2.0 * d * max_u(rows, count, out.x[j], d), law.x[j + 1], next.hi});
   }
   // Every stage within its rows (the cruise needs u = 0 at the cap), and times.
   for (std::size_t i = first; i < last; ++i) {
