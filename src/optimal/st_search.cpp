@@ -330,8 +330,10 @@ void Search::time_edge(const Item& item) {
   double arrive = depart ? *depart + d : kInf;
   // Where the leg cannot leave within its rest window (an obstacle comes to the
   // stop), it may leave at once and slow down to pass behind one further on.
-  // (Where it may wait, waiting is never slower: it passes the obstacle as late,
-  // at the leg's full speed.)
+  // Where it may wait it waits: leaving later passes an obstacle as late, at the
+  // leg's full speed. (Slowing down after passing ahead of one obstacle, for the
+  // next, is left out: tried on every waiting leg, it found no faster law on
+  // the tests' and examples' cases and took a quarter more time.)
   int passing = -1;
   if (item.window < 0 && !depart) {
     passing = pass_behind(*l, lo, arrive);
