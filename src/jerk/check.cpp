@@ -23,37 +23,69 @@ constexpr int kQuantities = 9;  // velocity, acceleration, jerk, torque per join
 // part in 1e7 or less.
 constexpr int kPeakBits = 10;
 
-// Every checked quantity (absolute values) at time tau into stage k.
-std::array<double, kQuantities> quantities(const Problem& problem, const Grid& grid,
-                                           const TimeLaw& law, std::size_t k, double tau) {
-  const double v = law.sdddot[k], u0 = law.sddot[k], sd0 = law.sdot[k];
-  const double s = std::clamp(law.s[k] + ((v * tau / 6.0 + 0.5 * u0) * tau + sd0) * tau,
-                              grid.nodes[k].s, grid.nodes[k + 1].s);
-  const double sd = std::max(0.0, sd0 + (0.5 * v * tau + u0) * tau);
-  const double u = u0 + v * tau;
-  const std::size_t piece = grid.nodes[k].piece;
+// The law and the path at time tau into stage k: what every quantity is made of.
+struct StageState {
+  double s, sd, u, v;  // s and its derivatives
   Vec2 phi, d1, d2, d3;
+};
+
+StageState state_at(const Problem& problem, const Grid& grid, const TimeLaw& law, std::size_t k,
+                    double tau) {
+  StageState st;
+  const double v = law.sdddot[k], u0 = law.sddot[k], sd0 = law.sdot[k];
+  st.s = std::clamp(law.s[k] + ((v * tau / 6.0 + 0.5 * u0) * tau + sd0) * tau, grid.nodes[k].s,
+                    grid.nodes[k + 1].s);
+  st.sd = std::max(0.0, sd0 + (0.5 * v * tau + u0) * tau);
+  st.u = u0 + v * tau;
+  st.v = v;
+  const std::size_t piece = grid.nodes[k].piece;
   for (int j = 0; j < 2; ++j) {
     const auto& spline = problem.path[static_cast<std::size_t>(j)];
     const auto& c = spline.coefficients()[piece];
-    const double r = s - spline.x()[piece];
-    phi[j] = ((c[0] * r + c[1]) * r + c[2]) * r + c[3];
-    d1[j] = (3.0 * c[0] * r + 2.0 * c[1]) * r + c[2];
-    d2[j] = 6.0 * c[0] * r + 2.0 * c[1];
-    d3[j] = 6.0 * c[0];
+    const double r = st.s - spline.x()[piece];
+    st.phi[j] = ((c[0] * r + c[1]) * r + c[2]) * r + c[3];
+    st.d1[j] = (3.0 * c[0] * r + 2.0 * c[1]) * r + c[2];
+    st.d2[j] = 6.0 * c[0] * r + 2.0 * c[1];
+    st.d3[j] = 6.0 * c[0];
   }
-  const Vec2 vel = d1 * sd, acc = d1 * u + d2 * (sd * sd);
-  const Vec2 jerk = d1 * v + 3.0 * d2 * (sd * u) + d3 * (sd * sd * sd);
-  const Vec2 tau_j = inverse_dynamics(problem.arm, phi, vel, acc);
-  double profile = 0.0;
-  if (problem.profile) {
-    const double speed = tip_velocity(problem.arm, phi, vel).norm();
-    const double bound = (*problem.profile)(s);
-    profile = bound > 0.0 ? speed / bound : (speed > 0.0 ? HUGE_VAL : 0.0);
+  return st;
+}
+
+// Quantity c (absolute value) of the order of quantities() below. Velocity,
+// acceleration and jerk are polynomials of the state; only the torque and the
+// tip speed need the arm's trigonometry, so a search after one of the first six
+// never pays for it.
+double quantity(const Problem& problem, const StageState& st, int c) {
+  const int j = c % 2;
+  const double vel = st.d1[j] * st.sd;
+  if (c < 2) return std::abs(vel);
+  const double acc = st.d1[j] * st.u + st.d2[j] * (st.sd * st.sd);
+  if (c < 4) return std::abs(acc);
+  if (c < 6)
+    return std::abs(st.d1[j] * st.v + 3.0 * st.d2[j] * (st.sd * st.u) +
+                    st.d3[j] * (st.sd * st.sd * st.sd));
+  const Vec2 vel2 = st.d1 * st.sd;
+  if (c < 8) {
+    const Vec2 acc2 = st.d1 * st.u + st.d2 * (st.sd * st.sd);
+    return std::abs(inverse_dynamics(problem.arm, st.phi, vel2, acc2)[j]);
   }
+  if (!problem.profile) return 0.0;
+  const double speed = tip_velocity(problem.arm, st.phi, vel2).norm();
+  const double bound = (*problem.profile)(st.s);
+  return bound > 0.0 ? speed / bound : (speed > 0.0 ? HUGE_VAL : 0.0);
+}
+
+// Every checked quantity (absolute values) at time tau into stage k: velocity,
+// acceleration, jerk, torque per joint, then the tip speed over its bound.
+std::array<double, kQuantities> quantities(const Problem& problem, const Grid& grid,
+                                           const TimeLaw& law, std::size_t k, double tau) {
+  const StageState st = state_at(problem, grid, law, k, tau);
+  const Vec2 vel = st.d1 * st.sd, acc = st.d1 * st.u + st.d2 * (st.sd * st.sd);
+  const Vec2 jerk = st.d1 * st.v + 3.0 * st.d2 * (st.sd * st.u) + st.d3 * (st.sd * st.sd * st.sd);
+  const Vec2 tau_j = inverse_dynamics(problem.arm, st.phi, vel, acc);
   return {std::abs(vel[0]),   std::abs(vel[1]),   std::abs(acc[0]),
           std::abs(acc[1]),   std::abs(jerk[0]),  std::abs(jerk[1]),
-          std::abs(tau_j[0]), std::abs(tau_j[1]), profile};
+          std::abs(tau_j[0]), std::abs(tau_j[1]), quantity(problem, st, kQuantities - 1)};
 }
 
 }  // namespace
@@ -73,7 +105,9 @@ void check_law(const Problem& problem, const Grid& grid, const TimeLaw& law,
         if (q[i][c] > q[arg][c]) arg = i;
       }
       // The maximum between the largest sample's neighbours.
-      const auto value = [&](double tau) { return quantities(problem, grid, law, k, tau)[c]; };
+      const auto value = [&](double tau) {
+        return quantity(problem, state_at(problem, grid, law, k, tau), c);
+      };
       best[c] = std::max(
           q[arg][c], detail::bracket_max(value, h * std::max(arg - 1, 0) / kSamples,
                                          h * std::min(arg + 1, kSamples) / kSamples, kPeakBits));
