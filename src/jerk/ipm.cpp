@@ -150,20 +150,28 @@ void Ipm::initial_point(const Iterate& start, const IpmDuals* warm, double push)
 }
 
 double Ipm::optimality_error(double m) const {
-  double dual = 0.0, primal = 0.0, compl_ = 0.0, zsum = 0.0, lsum = 0.0;
+  double zero = 0.0, at_m = 0.0;
+  optimality_errors(m, zero, at_m);
+  return at_m;
+}
+
+void Ipm::optimality_errors(double m, double& error_zero, double& error_m) const {
+  double dual = 0.0, primal = 0.0, compl0 = 0.0, compl_m = 0.0, zsum = 0.0, lsum = 0.0;
   std::size_t nz = 0;
+  const auto complementarity = [&](double product) {
+    compl0 = std::max(compl0, std::abs(product));
+    compl_m = std::max(compl_m, std::abs(product - m));
+  };
   for (std::size_t q = 0; q < nx_; ++q) {
     if (fixed_[q]) continue;
     dual = std::max(dual, std::abs(gx_[q] - zl_[q] + zu_[q]));
-    if (xl_[q] > -kInf)
-      compl_ = std::max(compl_, std::abs((x_[q] - xl_[q]) * zl_[q] - m)), zsum += zl_[q], ++nz;
-    if (xu_[q] < kInf)
-      compl_ = std::max(compl_, std::abs((xu_[q] - x_[q]) * zu_[q] - m)), zsum += zu_[q], ++nz;
+    if (xl_[q] > -kInf) complementarity((x_[q] - xl_[q]) * zl_[q]), zsum += zl_[q], ++nz;
+    if (xu_[q] < kInf) complementarity((xu_[q] - x_[q]) * zu_[q]), zsum += zu_[q], ++nz;
   }
   for (std::size_t r = 0; r < mi_; ++r) {
     dual = std::max(dual, std::abs(-y_[r] - zls_[r] + zus_[r]));
-    compl_ = std::max(compl_, std::max(std::abs((s_[r] - gl_[r]) * zls_[r] - m),
-                                       std::abs((gu_[r] - s_[r]) * zus_[r] - m)));
+    complementarity((s_[r] - gl_[r]) * zls_[r]);
+    complementarity((gu_[r] - s_[r]) * zus_[r]);
     zsum += zls_[r] + zus_[r];
     nz += 2;
     primal = std::max(primal, std::abs(ci_[r] - s_[r]));
@@ -174,14 +182,16 @@ double Ipm::optimality_error(double m) const {
   const double sd = std::max(kSmax, (lsum + zsum) / static_cast<double>(3 * n_ + mi_ + nz)) / kSmax;
   const double sc =
       std::max(kSmax, zsum / static_cast<double>(std::max<std::size_t>(nz, 1))) / kSmax;
-  return std::max({dual / sd, primal, compl_ / sc});
+  error_zero = std::max({dual / sd, primal, compl0 / sc});
+  error_m = std::max({dual / sd, primal, compl_m / sc});
 }
 
-void Ipm::reduce_barrier(double mu_min) {
-  while (mu_ > mu_min && optimality_error(mu_) <= kKappaEps * mu_) {
+void Ipm::reduce_barrier(double mu_min, double error_mu) {
+  while (mu_ > mu_min && error_mu <= kKappaEps * mu_) {
     mu_ = std::max(mu_min, std::min(kKappaMu * mu_, std::pow(mu_, kThetaMu)));
     tau_ = std::max(kTauMin, 1.0 - mu_);
     filter_reset_ = true;
+    error_mu = optimality_error(mu_);
   }
 }
 
@@ -189,13 +199,25 @@ void Ipm::barrier_terms() {
   for (std::size_t q = 0; q < nx_; ++q) {
     sigma_x_[q] = 0.0;
     rx_[q] = gx_[q];
+    mu_gap_xl_[q] = mu_gap_xu_[q] = z_gap_xl_[q] = z_gap_xu_[q] = 0.0;
     if (fixed_[q]) continue;
-    if (xl_[q] > -kInf) sigma_x_[q] += zl_[q] / (x_[q] - xl_[q]), rx_[q] -= mu_ / (x_[q] - xl_[q]);
-    if (xu_[q] < kInf) sigma_x_[q] += zu_[q] / (xu_[q] - x_[q]), rx_[q] += mu_ / (xu_[q] - x_[q]);
+    if (xl_[q] > -kInf) {
+      const double gap = x_[q] - xl_[q];
+      z_gap_xl_[q] = zl_[q] / gap, mu_gap_xl_[q] = mu_ / gap;
+      sigma_x_[q] += z_gap_xl_[q], rx_[q] -= mu_gap_xl_[q];
+    }
+    if (xu_[q] < kInf) {
+      const double gap = xu_[q] - x_[q];
+      z_gap_xu_[q] = zu_[q] / gap, mu_gap_xu_[q] = mu_ / gap;
+      sigma_x_[q] += z_gap_xu_[q], rx_[q] += mu_gap_xu_[q];
+    }
   }
   for (std::size_t r = 0; r < mi_; ++r) {
-    sigma_s_[r] = zls_[r] / (s_[r] - gl_[r]) + zus_[r] / (gu_[r] - s_[r]);
-    rs_[r] = -y_[r] - mu_ / (s_[r] - gl_[r]) + mu_ / (gu_[r] - s_[r]);
+    const double lower = s_[r] - gl_[r], upper = gu_[r] - s_[r];
+    z_gap_sl_[r] = zls_[r] / lower, z_gap_su_[r] = zus_[r] / upper;
+    mu_gap_sl_[r] = mu_ / lower, mu_gap_su_[r] = mu_ / upper;
+    sigma_s_[r] = z_gap_sl_[r] + z_gap_su_[r];
+    rs_[r] = -y_[r] - mu_gap_sl_[r] + mu_gap_su_[r];
   }
 }
 
@@ -318,6 +340,7 @@ void Ipm::solve(const Iterate& start, const JerkSolverSettings& options, const I
   initial_point(start, hot ? warm : nullptr, hot ? 1e-6 : 1e-8);
   mu_ = mu_init;
   tau_ = std::max(kTauMin, 1.0 - mu_);
+  phi_known_ = trial_constraints_ = false;
   delta_w_last_ = 0.0;
   filter_reset_ = true;
   filter_.clear();
@@ -328,15 +351,20 @@ void Ipm::solve(const Iterate& start, const JerkSolverSettings& options, const I
   int iter = 0;
   for (;; ++iter) {
     twolink::detail::check_stop("between the jerk-limited interior point's iterations");
-    constraints(x_, ce_, ci_);
+    if (trial_constraints_)
+      ce_.swap(cet_), ci_.swap(cit_);
+    else
+      constraints(x_, ce_, ci_);
+    trial_constraints_ = false;
     gradient(x_, lam_, y_, gx_);
-    const double error = optimality_error(0.0);
+    double error = 0.0, error_mu = 0.0;
+    optimality_errors(mu_, error, error_mu);
     if (!std::isfinite(error)) {
       failure_ = Failure::invalid_number;
       break;
     }
     if (error <= tol) break;
-    reduce_barrier(mu_min);
+    reduce_barrier(mu_min, error_mu);
     if (iter >= max_iter) {
       failure_ = Failure::iteration_limit;
       break;

@@ -61,9 +61,12 @@ class Ipm {
   // The steps of one iteration (ipm.cpp).
   void initial_point(const Iterate& start, const IpmDuals* warm, double push);
   double optimality_error(double mu) const;  // Ipopt's scaled KKT error at the iterate
-  void reduce_barrier(double mu_min);        // mu and tau, while the error allows
-  void barrier_terms();                      // Sigma and the barrier gradients
-  bool factor_kkt();                         // with inertia correction
+  // The error for mu = 0 and for mu = m, in one pass (each as optimality_error gives it).
+  void optimality_errors(double m, double& error_zero, double& error_m) const;
+  // mu and tau, while the error allows; error_mu: optimality_error(mu_) at entry.
+  void reduce_barrier(double mu_min, double error_mu);
+  void barrier_terms();  // Sigma and the barrier gradients, and the quotients below
+  bool factor_kkt();     // with inertia correction
   void solve_kkt(const std::vector<double>& b, std::vector<double>& xs);
   void build_rhs(const std::vector<double>& e, const std::vector<double>& q,
                  std::vector<double>& b);
@@ -110,6 +113,11 @@ class Ipm {
   std::vector<double> x_, s_, lam_, y_, zl_, zu_, zls_, zus_;
   // At the iterate: constraints, Lagrangian gradient, Sigma, barrier gradients.
   std::vector<double> ce_, ci_, gx_, sigma_x_, sigma_s_, rx_, rs_;
+  // mu / gap and dual / gap of every lower and upper bound of the unknowns (x) and
+  // of the slacks (s), from barrier_terms(): the line search and the duals' step
+  // at the same iterate reuse them (0 where there is no bound).
+  std::vector<double> mu_gap_xl_, mu_gap_xu_, z_gap_xl_, z_gap_xu_;
+  std::vector<double> mu_gap_sl_, mu_gap_su_, z_gap_sl_, z_gap_su_;
   // The Newton system's right-hand side and solution, and the step.
   std::vector<double> rhs_, sol_, res_, qres_, w_, jtw_, zero_lam_;
   std::vector<double> dx_, ds_, dlam_, dy_, dzl_, dzu_, dzls_, dzus_, jdx_;
@@ -121,6 +129,12 @@ class Ipm {
   double delta_w_ = 0.0, delta_c_ = 0.0, delta_w_last_ = 0.0;
   double theta_max_ = 0.0, theta_min_ = 0.0;
   bool filter_reset_ = true;
+  // The accepted trial's barrier objective, at the barrier parameter phi_mu_
+  // (the next line search starts from that point: NaN when unknown).
+  double phi_accepted_ = 0.0, phi_mu_ = 0.0;
+  bool phi_known_ = false;
+  // Whether cet_, cit_ hold the constraints at x_ (the accepted trial's).
+  bool trial_constraints_ = false;
   bool first_iteration_ = true;
   int soc_ = 0;
   Failure failure_ = Failure::none;

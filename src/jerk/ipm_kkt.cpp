@@ -74,8 +74,11 @@ void Ipm::setup(const Problem& problem, const Grid& grid, const Tightening& tigh
     if (!used_[P]) identity_.push_back(P);
   // The iteration's arrays at their sizes (kept between solves).
   const std::size_t nk = (n_ + 1) * kB;
-  for (auto* v : {&sigma_x_, &rx_, &dx_, &dzl_, &dzu_, &xt_}) v->resize(nx_);
-  for (auto* v : {&sigma_s_, &rs_, &qres_, &w_, &ds_, &dy_, &dzls_, &dzus_, &st_, &q2_})
+  for (auto* v : {&sigma_x_, &rx_, &dx_, &dzl_, &dzu_, &xt_, &mu_gap_xl_, &mu_gap_xu_, &z_gap_xl_,
+                  &z_gap_xu_})
+    v->resize(nx_);
+  for (auto* v : {&sigma_s_, &rs_, &qres_, &w_, &ds_, &dy_, &dzls_, &dzus_, &st_, &q2_, &mu_gap_sl_,
+                  &mu_gap_su_, &z_gap_sl_, &z_gap_su_})
     v->resize(mi_);
   for (auto* v : {&rhs_, &sol_, &res_, &rhs2_}) v->resize(nk);
   dlam_.resize(3 * n_);

@@ -16,6 +16,9 @@ constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kSPhi = 2.3, kSTheta = 1.
 constexpr double kArmijo = 1e-4;
 // Ipopt's bound on the bound duals against mu / gap (kappa_Sigma).
 constexpr double kKappaSigma = 1e10;
+// Relative slack of the safeguard's quick test by products: far above their
+// rounding (a few ulps), so a z it passes lies strictly inside the clamp.
+constexpr double kClampSlack = 1e-12;
 // The filter's envelope: theta_max and theta_min relative to max(1, theta_0).
 constexpr double kThetaMaxFactor = 1e4, kThetaMinFactor = 1e-4;
 // The least step, as a fraction of the one the conditions below ask for.
@@ -32,13 +35,14 @@ bool Ipm::line_search() {
   for (std::size_t q = 0; q < nx_; ++q) {
     if (fixed_[q]) continue;
     double g = (q % 4 == 2 && q < 4 * n_) ? 1.0 : 0.0;
-    if (xl_[q] > -kInf) g -= mu_ / (x_[q] - xl_[q]);
-    if (xu_[q] < kInf) g += mu_ / (xu_[q] - x_[q]);
+    if (xl_[q] > -kInf) g -= mu_gap_xl_[q];
+    if (xu_[q] < kInf) g += mu_gap_xu_[q];
     dphi += g * dx_[q];
   }
-  for (std::size_t r = 0; r < mi_; ++r)
-    dphi += (-mu_ / (s_[r] - gl_[r]) + mu_ / (gu_[r] - s_[r])) * ds_[r];
-  const double phi0 = barrier(x_, s_, mu_);
+  for (std::size_t r = 0; r < mi_; ++r) dphi += (-mu_gap_sl_[r] + mu_gap_su_[r]) * ds_[r];
+  // The last accepted trial is this iterate: its barrier objective is known
+  // unless the barrier parameter has changed since.
+  const double phi0 = phi_known_ && phi_mu_ == mu_ ? phi_accepted_ : barrier(x_, s_, mu_);
   if (filter_reset_) {
     theta_max_ = kThetaMaxFactor * std::max(1.0, theta);
     theta_min_ = kThetaMinFactor * std::max(1.0, theta);
@@ -90,6 +94,7 @@ bool Ipm::line_search() {
     if (a2 > 0.0 && acceptable(theta_t, phi2, alpha, f_type)) {
       accepted = true;
       alpha = a2;
+      phi = phi2;
       ++soc_;
     } else {
       sol_.swap(sol_keep_), dx_.swap(dx_keep_), ds_.swap(ds_keep_), dlam_.swap(dlam_keep_),
@@ -103,6 +108,8 @@ bool Ipm::line_search() {
   }
   if (!accepted) return false;
   if (!f_type) filter_.emplace_back((1.0 - kGammaTheta) * theta, phi0 - kGammaPhi * theta);
+  // The trial point becomes the iterate: its barrier objective and constraints.
+  phi_accepted_ = phi, phi_mu_ = mu_, phi_known_ = trial_constraints_ = true;
   update_bound_duals(alpha);
   return true;
 }
@@ -113,14 +120,12 @@ void Ipm::update_bound_duals(double alpha) {
   for (std::size_t q = 0; q < nx_; ++q) {
     dzl_[q] = dzu_[q] = 0.0;
     if (fixed_[q]) continue;
-    if (xl_[q] > -kInf)
-      dzl_[q] = mu_ / (x_[q] - xl_[q]) - zl_[q] - zl_[q] / (x_[q] - xl_[q]) * dx_[q];
-    if (xu_[q] < kInf)
-      dzu_[q] = mu_ / (xu_[q] - x_[q]) - zu_[q] + zu_[q] / (xu_[q] - x_[q]) * dx_[q];
+    if (xl_[q] > -kInf) dzl_[q] = mu_gap_xl_[q] - zl_[q] - z_gap_xl_[q] * dx_[q];
+    if (xu_[q] < kInf) dzu_[q] = mu_gap_xu_[q] - zu_[q] + z_gap_xu_[q] * dx_[q];
   }
   for (std::size_t r = 0; r < mi_; ++r) {
-    dzls_[r] = mu_ / (s_[r] - gl_[r]) - zls_[r] - zls_[r] / (s_[r] - gl_[r]) * ds_[r];
-    dzus_[r] = mu_ / (gu_[r] - s_[r]) - zus_[r] + zus_[r] / (gu_[r] - s_[r]) * ds_[r];
+    dzls_[r] = mu_gap_sl_[r] - zls_[r] - z_gap_sl_[r] * ds_[r];
+    dzus_[r] = mu_gap_su_[r] - zus_[r] + z_gap_su_[r] * ds_[r];
   }
   double alpha_z = 1.0;
   const auto zstep = [&](const std::vector<double>& z, const std::vector<double>& dz) {
@@ -134,7 +139,13 @@ void Ipm::update_bound_duals(double alpha) {
   for (std::size_t r = 0; r < mi_; ++r) y_[r] += alpha * dy_[r];
   for (std::size_t r = 0; r < 3 * n_; ++r) lam_[r] += alpha * dlam_[r];
   // The duals stay within a factor kKappaSigma of mu / gap (Ipopt's safeguard).
+  // The quotients are formed only where a product says z is within a few ulps of
+  // a bound of the clamp or beyond it (rarely): elsewhere z is returned as it is.
   const auto safeguard = [&](double z, double gap) {
+    const double zg = z * gap;
+    if (zg * kKappaSigma > mu_ * (1.0 + kClampSlack) &&
+        zg < kKappaSigma * mu_ * (1.0 - kClampSlack))
+      return z;
     return std::clamp(z, mu_ / (kKappaSigma * gap), kKappaSigma * mu_ / gap);
   };
   for (std::size_t q = 0; q < nx_; ++q) {
