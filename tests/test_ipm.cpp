@@ -36,7 +36,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // ---- the Newton system ------------------------------------------------------
 
 // A random symmetric indefinite block tridiagonal system: blocks of kB with
-// couplings of kC rows, diagonals of both signs kept away from zero.
+// couplings of kC rows against the columns kE0..kE1-1, diagonals of both signs
+// kept away from zero.
 struct RandomSystem {
   ipm::BlockSystem sys;
   Eigen::MatrixXd dense;
@@ -56,7 +57,10 @@ RandomSystem random_system(std::size_t blocks, unsigned seed) {
     r.sys.add(P, P, d);
     for (std::size_t Q = P + 1; Q < blocks * kB; ++Q) {
       const bool same = P / kB == Q / kB;
-      const bool coupled = Q / kB == P / kB + 1 && Q % kB < static_cast<std::size_t>(kC);
+      // The transcription's coupling pattern (ipm_blocks.hpp: E_k's columns kE0..kE1-1).
+      const bool coupled = Q / kB == P / kB + 1 && Q % kB < static_cast<std::size_t>(kC) &&
+                           P % kB >= static_cast<std::size_t>(ipm::kE0) &&
+                           P % kB < static_cast<std::size_t>(ipm::kE1);
       if (!same && !coupled) continue;
       r.sys.add(P, Q, u(rng));
     }

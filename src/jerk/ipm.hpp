@@ -130,7 +130,7 @@ class Ipm {
   double theta_max_ = 0.0, theta_min_ = 0.0;
   bool filter_reset_ = true;
   // The accepted trial's barrier objective, at the barrier parameter phi_mu_
-  // (the next line search starts from that point: NaN when unknown).
+  // (the next line search starts from that point), when phi_known_.
   double phi_accepted_ = 0.0, phi_mu_ = 0.0;
   bool phi_known_ = false;
   // Whether cet_, cit_ hold the constraints at x_ (the accepted trial's).

@@ -107,10 +107,11 @@ bool BlockSystem::factor(double tiny, int expected_neg, double delta_w, double d
       auto& g = G[k];
       g = E[k];
       f.solve_many<kC>(g.data());
+      // The lower triangle of U = E_k G_k is all the next block reads.
       for (int i = 0; i < kC; ++i)
-        for (int j = 0; j < kC; ++j) {
+        for (int j = 0; j <= i; ++j) {
           double s = 0.0;
-          for (int q = 0; q < kB; ++q) s += E[k][i * kB + q] * g[j * kB + q];
+          for (int q = kE0; q < kE1; ++q) s += E[k][i * kB + q] * g[j * kB + q];
           U[i][j] = s;
         }
     }
@@ -128,7 +129,7 @@ void BlockSystem::solve(double* x) const {
       double* xn = x + (k + 1) * kB;
       for (int i = 0; i < kC; ++i) {
         double s = 0.0;
-        for (int q = 0; q < kB; ++q) s += E[k][i * kB + q] * xk[q];
+        for (int q = kE0; q < kE1; ++q) s += E[k][i * kB + q] * xk[q];
         xn[i] -= s;
       }
     }
@@ -159,13 +160,13 @@ void BlockSystem::multiply(const double* x, double* y, double delta_w, double de
       const double* xp = x + (k - 1) * kB;
       for (int i = 0; i < kC; ++i) {
         double s = 0.0;
-        for (int q = 0; q < kB; ++q) s += E[k - 1][i * kB + q] * xp[q];
+        for (int q = kE0; q < kE1; ++q) s += E[k - 1][i * kB + q] * xp[q];
         yk[i] += s;
       }
     }
     if (k + 1 < nb) {
       const double* xn = x + (k + 1) * kB;
-      for (int q = 0; q < kB; ++q) {
+      for (int q = kE0; q < kE1; ++q) {
         double s = 0.0;
         for (int c = 0; c < kC; ++c) s += E[k][c * kB + q] * xn[c];
         yk[q] += s;

@@ -5,6 +5,7 @@
 #include "jerk/detail.hpp"
 
 #include <array>
+#include <cassert>
 #include <cstddef>
 #include <limits>
 #include <utility>
@@ -74,8 +75,12 @@ struct BlockLdl {
 };
 
 // ---- the block tridiagonal system: blocks D_k (7x7), couplings E_k (Cx7) -----
-// E_k: the first kC rows of block k+1 against block k.
+// E_k: the first kC rows of block k+1 against block k, nonzero only in the
+// columns [kE0, kE1) of block k (sdot_k, sddot_k, h_k, v_k: the stage's unknowns
+// are all that its dynamics and jerk rows share with the next block); the
+// products skip the other columns, add() refuses them.
 constexpr int kC = 4;
+constexpr int kE0 = 2, kE1 = 6;
 struct BlockSystem {
   std::vector<std::array<double, std::size_t{kB} * kB>> D;
   std::vector<std::array<double, std::size_t{kC} * kB>> E;
@@ -106,7 +111,8 @@ struct BlockSystem {
       return;
     }
     if (bp > bq) std::swap(bp, bq), std::swap(p, q);
-    E[bp][q * kB + p] += w;  // q < kC by construction
+    assert(bq == bp + 1 && q < kC && p >= kE0 && p < kE1);  // the coupling's pattern
+    E[bp][q * kB + p] += w;
   }
   // Position P becomes an identity row and column.
   void identity(std::size_t P) {
