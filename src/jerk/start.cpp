@@ -17,6 +17,9 @@ namespace {
 constexpr double kShrink = 0.7;       // factor on the s limits while they admit no jerk or torque
 constexpr int kMaxShrinks = 200;      // 0.7^200 ~ 1e-31: a path no motion fits
 constexpr double kStartMargin = 0.9;  // the start stays this far inside every limit
+// Bisections of a grid point's time in its phase: 2^-80 of a phase is below the
+// last bit of any time in it (the search stops once lo and hi are adjacent doubles).
+constexpr int kBisections = 80;
 
 // Piecewise-constant jerk of s: durations and jerks of the (up to) 7 phases.
 struct Phases {
@@ -141,9 +144,12 @@ void feasible_start(const Problem& problem, const Grid& grid, double& duration, 
       return s[p] + ((v * tau / 6.0 + 0.5 * u[p]) * tau + sd[p]) * tau;
     };
     double lo = 0.0, hi = ph.dt[p], speed = 0.0, acc = 0.0;
-    for (int b = 0; b < 80; ++b) {
+    for (int b = 0; b < kBisections; ++b) {
       const double mid = 0.5 * (lo + hi);
+      const bool adjacent = mid == lo || mid == hi;  // no double between them
       (at(mid, speed, acc) < target ? lo : hi) = mid;
+      // Every later step would repeat this one (or find lo == hi): done.
+      if (adjacent) break;
     }
     at(0.5 * (lo + hi), speed, acc);
     const double time = t[p] + 0.5 * (lo + hi);
