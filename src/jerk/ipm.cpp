@@ -237,19 +237,24 @@ void Ipm::build_rhs(const std::vector<double>& e, const std::vector<double>& q,
     for (int r = 0; r < 3; ++r) b[posl(k, r)] = -e[3 * k + r];
 }
 
-// Ipopt's rules: first unregularised; on a zero pivot or the wrong inertia the
-// multipliers are regularised, then the unknowns by a growing delta_w.
+// Ipopt's rules: first unregularised; on too many negative pivots (the Hessian
+// not convex on the constraints' null space) the unknowns are regularised by a
+// growing delta_w; on a zero pivot or too few negative ones (the constraints'
+// Jacobian short of full rank) the multipliers first, by delta_c.
 bool Ipm::factor_kkt() {
   const int expected_neg = static_cast<int>(3 * n_);
   delta_w_ = delta_c_ = 0.0;
   int neg = 0;
-  if (sys_.factor(kZeroPivot, expected_neg, 0.0, 0.0, neg)) return true;
-  delta_c_ = 1e-8 * std::pow(mu_, 0.25);
-  bool ok = sys_.factor(kZeroPivot, expected_neg, 0.0, delta_c_, neg);
-  for (int attempt = 0; !ok; ++attempt) {
-    delta_w_ = attempt == 0 ? (delta_w_last_ == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last_ / 3.0))
-                            : delta_w_ * (delta_w_last_ == 0.0 ? 100.0 : 8.0);
-    if (delta_w_ > 1e40) return false;
+  bool ok = sys_.factor(kZeroPivot, expected_neg, 0.0, 0.0, neg);
+  for (int attempt = 0; !ok;) {
+    if (neg <= expected_neg && delta_c_ == 0.0) {
+      delta_c_ = 1e-8 * std::pow(mu_, 0.25);
+    } else {
+      delta_w_ = attempt == 0 ? (delta_w_last_ == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last_ / 3.0))
+                              : delta_w_ * (delta_w_last_ == 0.0 ? 100.0 : 8.0);
+      ++attempt;
+      if (delta_w_ > 1e40) return false;
+    }
     ok = sys_.factor(kZeroPivot, expected_neg, delta_w_, delta_c_, neg);
   }
   if (delta_w_ > 0.0) delta_w_last_ = delta_w_;
