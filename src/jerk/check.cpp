@@ -22,6 +22,12 @@ constexpr int kQuantities = 9;  // velocity, acceleration, jerk, torque per join
 // usually land far closer): the refined maximum is then below the true one by a
 // part in 1e7 or less.
 constexpr int kPeakBits = 10;
+// On one stage (one cubic of t, one spline piece) every quantity is smooth, and
+// with kSamples intervals its peak between samples exceeds the largest sample by
+// far less than this (relative): a stage whose largest sample, so widened, stays
+// below both the limit and the largest value found so far cannot change a ratio
+// that tightens, the largest ratio or a reported maximum, and is not searched.
+constexpr double kSearchBand = 1e-2;
 
 // The law and the path at time tau into stage k: what every quantity is made of.
 struct StageState {
@@ -95,6 +101,18 @@ void check_law(const Problem& problem, const Grid& grid, const TimeLaw& law,
   const std::size_t n = grid.stages();
   out.resize(n);
   std::array<std::array<double, kQuantities>, kSamples + 1> q{};
+  const auto& lim = problem.limits;
+  // Each quantity's limit (the tip speed's ratio: 1; none: infinite) and the
+  // largest value found on the stages before.
+  constexpr double kNone = HUGE_VAL;
+  std::array<double, kQuantities> limit{}, found{};
+  for (int j = 0; j < 2; ++j) {
+    limit[j] = lim.velocity[j];
+    limit[2 + j] = lim.acceleration[j];
+    limit[4 + j] = problem.jerk[j];
+    limit[6 + j] = lim.torque ? (*lim.torque)[j] : kNone;
+  }
+  limit[8] = 1.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double h = law.t[k + 1] - law.t[k];
     for (int i = 0; i <= kSamples; ++i) q[i] = quantities(problem, grid, law, k, h * i / kSamples);
@@ -104,6 +122,9 @@ void check_law(const Problem& problem, const Grid& grid, const TimeLaw& law,
       for (int i = 0; i <= kSamples; ++i) {
         if (q[i][c] > q[arg][c]) arg = i;
       }
+      best[c] = q[arg][c];
+      const bool none = c == kQuantities - 1 && !problem.profile;  // 0 everywhere
+      if (none || best[c] * (1.0 + kSearchBand) < std::min(limit[c], found[c])) continue;
       // The maximum between the largest sample's neighbours.
       const auto value = [&](double tau) {
         return quantity(problem, state_at(problem, grid, law, k, tau), c);
@@ -111,10 +132,10 @@ void check_law(const Problem& problem, const Grid& grid, const TimeLaw& law,
       best[c] = std::max(
           q[arg][c], detail::bracket_max(value, h * std::max(arg - 1, 0) / kSamples,
                                          h * std::min(arg + 1, kSamples) / kSamples, kPeakBits));
+      found[c] = std::max(found[c], best[c]);
     }
     detail::StageCheck& m = out[k];
     m = detail::StageCheck{};
-    const auto& lim = problem.limits;
     for (int j = 0; j < 2; ++j) {
       m.velocity[j] = best[j];
       m.acceleration[j] = best[2 + j];
