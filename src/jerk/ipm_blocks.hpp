@@ -4,6 +4,7 @@
 
 #include "jerk/detail.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cstddef>
@@ -97,9 +98,15 @@ struct BlockSystem {
     reg_w.assign(blocks * kB, 0.0);
     reg_c.assign(blocks * kB, 0.0);
   }
+  // The blocks are contiguous: one fill each for D and E (a fill per block ran
+  // as a string store per block, whose start-up cost more than the stores).
   void clear() {
-    for (auto& d : D) d.fill(0.0);
-    for (auto& e : E) e.fill(0.0);
+    static_assert(
+        sizeof(D[0]) == sizeof(double) * kB * kB && sizeof(E[0]) == sizeof(double) * kC * kB,
+        "blocks without padding");
+    if (D.empty()) return;
+    std::fill_n(D.front().data(), D.size() * D.front().size(), 0.0);
+    std::fill_n(E.front().data(), E.size() * E.front().size(), 0.0);
   }
   // Symmetric entry between global positions P and Q (added once for P == Q).
   void add(std::size_t P, std::size_t Q, double w) {
