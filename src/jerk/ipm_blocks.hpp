@@ -108,10 +108,19 @@ struct BlockSystem {
     std::fill_n(D.front().data(), D.size() * D.front().size(), 0.0);
     std::fill_n(E.front().data(), E.size() * E.front().size(), 0.0);
   }
+  // A position as (block, place in the block).
+  struct Pos {
+    std::size_t block;
+    int at;
+  };
   // Symmetric entry between global positions P and Q (added once for P == Q).
   void add(std::size_t P, std::size_t Q, double w) {
-    std::size_t bp = P / kB, bq = Q / kB;
-    int p = static_cast<int>(P % kB), q = static_cast<int>(Q % kB);
+    add(Pos{P / kB, static_cast<int>(P % kB)}, Pos{Q / kB, static_cast<int>(Q % kB)}, w);
+  }
+  // The same with the blocks and places known (no division by kB).
+  void add(Pos P, Pos Q, double w) {
+    std::size_t bp = P.block, bq = Q.block;
+    int p = P.at, q = Q.at;
     if (bp == bq) {
       D[bp][p * kB + q] += w;
       if (p != q) D[bp][q * kB + p] += w;

@@ -185,7 +185,10 @@ void Ipm::assemble(const std::vector<double>& x, const std::vector<double>& lam,
                    const std::vector<double>& y, const std::vector<double>& sigma_x,
                    const std::vector<double>& sigma_s) {
   sys_.clear();
-  const auto X = [](std::size_t i, int w) { return posx(i, w); };
+  // posx() and posl() as (block, place): X and L: the places are constants here.
+  using Pos = BlockSystem::Pos;
+  const auto X = [](std::size_t i, int w) { return Pos{i, 2 + w}; };
+  const auto L = [](std::size_t k, int r) { return r == 0 ? Pos{k, 6} : Pos{k + 1, r - 1}; };
   for (std::size_t k = 0; k < n_; ++k) {
     const double sd = x[idx(k, 0)], u = x[idx(k, 1)], h = x[idx(k, 2)], v = x[idx(k, 3)];
     const double sd1 = x[idx(k + 1, 0)], u1 = x[idx(k + 1, 1)];
@@ -201,9 +204,9 @@ void Ipm::assemble(const std::vector<double>& x, const std::vector<double>& lam,
                              {0.0, 1.0, v, h}};
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c)
-        if (je[r][c] != 0.0) sys_.add(posl(k, r), X(k, c), je[r][c]);
-    sys_.add(posl(k, 1), X(k + 1, 0), -1.0);
-    sys_.add(posl(k, 2), X(k + 1, 1), -1.0);
+        if (je[r][c] != 0.0) sys_.add(L(k, r), X(k, c), je[r][c]);
+    sys_.add(L(k, 1), X(k + 1, 0), -1.0);
+    sys_.add(L(k, 2), X(k + 1, 1), -1.0);
     // Jerk rows: Hessian and the condensed J^T Sigma J.
     for (int j = 0; j < 2; ++j) {
       const double ys = y[4 * k + j], ye = y[4 * k + 2 + j];
@@ -212,9 +215,9 @@ void Ipm::assemble(const std::vector<double>& x, const std::vector<double>& lam,
       sys_.add(X(k, 1), X(k, 0), ys * 3.0 * d2);
       sys_.add(X(k + 1, 0), X(k + 1, 0), ye * 6.0 * d3 * sd1);
       sys_.add(X(k + 1, 1), X(k + 1, 0), ye * 3.0 * e2);
-      const std::size_t ps[3] = {X(k, 0), X(k, 1), X(k, 3)};
+      const Pos ps[3] = {X(k, 0), X(k, 1), X(k, 3)};
       const double a[3] = {3.0 * d2 * u + 3.0 * d3 * sd * sd, 3.0 * d2 * sd, path_.d1[k][j]};
-      const std::size_t pe[3] = {X(k + 1, 0), X(k + 1, 1), X(k, 3)};
+      const Pos pe[3] = {X(k + 1, 0), X(k + 1, 1), X(k, 3)};
       const double b[3] = {3.0 * e2 * u1 + 3.0 * d3 * sd1 * sd1, 3.0 * e2 * sd1,
                            path_.d1[k + 1][j]};
       const double ss = sigma_s[4 * k + j], se = sigma_s[4 * k + 2 + j];
@@ -228,7 +231,7 @@ void Ipm::assemble(const std::vector<double>& x, const std::vector<double>& lam,
   for (std::size_t i = 1; i < n_; ++i) {
     const double sd = x[idx(i, 0)];
     const std::size_t r = node_row(i);
-    const std::size_t ps[2] = {X(i, 0), X(i, 1)};
+    const Pos ps[2] = {X(i, 0), X(i, 1)};
     for (int j = 0; j < 2; ++j) {
       sys_.add(ps[0], ps[0], y[r + j] * 2.0 * path_.d2[i][j]);
       const double a[2] = {2.0 * path_.d2[i][j] * sd, path_.d1[i][j]};
@@ -247,8 +250,7 @@ void Ipm::assemble(const std::vector<double>& x, const std::vector<double>& lam,
     }
   }
   for (std::size_t q = 0; q < nx_; ++q)
-    sys_.add(posx(q / 4, static_cast<int>(q % 4)), posx(q / 4, static_cast<int>(q % 4)),
-             sigma_x[q]);
+    sys_.add(X(q / 4, static_cast<int>(q % 4)), X(q / 4, static_cast<int>(q % 4)), sigma_x[q]);
   for (std::size_t P : identity_) sys_.identity(P);
 }
 
