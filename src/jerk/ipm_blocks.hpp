@@ -4,7 +4,9 @@
 
 #include "jerk/detail.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cassert>
 #include <cstddef>
 #include <limits>
 #include <utility>
@@ -74,8 +76,12 @@ struct BlockLdl {
 };
 
 // ---- the block tridiagonal system: blocks D_k (7x7), couplings E_k (Cx7) -----
-// E_k: the first kC rows of block k+1 against block k.
+// E_k: the first kC rows of block k+1 against block k, nonzero only in the
+// columns [kE0, kE1) of block k (sdot_k, sddot_k, h_k, v_k: the stage's unknowns
+// are all that its dynamics and jerk rows share with the next block); the
+// products skip the other columns, add() refuses them.
 constexpr int kC = 4;
+constexpr int kE0 = 2, kE1 = 6;
 struct BlockSystem {
   std::vector<std::array<double, std::size_t{kB} * kB>> D;
   std::vector<std::array<double, std::size_t{kC} * kB>> E;
@@ -92,21 +98,37 @@ struct BlockSystem {
     reg_w.assign(blocks * kB, 0.0);
     reg_c.assign(blocks * kB, 0.0);
   }
+  // The blocks are contiguous: one fill each for D and E (a fill per block ran
+  // as a string store per block, whose start-up cost more than the stores).
   void clear() {
-    for (auto& d : D) d.fill(0.0);
-    for (auto& e : E) e.fill(0.0);
+    static_assert(
+        sizeof(D[0]) == sizeof(double) * kB * kB && sizeof(E[0]) == sizeof(double) * kC * kB,
+        "blocks without padding");
+    if (D.empty()) return;
+    std::fill_n(D.front().data(), D.size() * D.front().size(), 0.0);
+    std::fill_n(E.front().data(), E.size() * E.front().size(), 0.0);
   }
+  // A position as (block, place in the block).
+  struct Pos {
+    std::size_t block;
+    int at;
+  };
   // Symmetric entry between global positions P and Q (added once for P == Q).
   void add(std::size_t P, std::size_t Q, double w) {
-    std::size_t bp = P / kB, bq = Q / kB;
-    int p = static_cast<int>(P % kB), q = static_cast<int>(Q % kB);
+    add(Pos{P / kB, static_cast<int>(P % kB)}, Pos{Q / kB, static_cast<int>(Q % kB)}, w);
+  }
+  // The same with the blocks and places known (no division by kB).
+  void add(Pos P, Pos Q, double w) {
+    std::size_t bp = P.block, bq = Q.block;
+    int p = P.at, q = Q.at;
     if (bp == bq) {
       D[bp][p * kB + q] += w;
       if (p != q) D[bp][q * kB + p] += w;
       return;
     }
     if (bp > bq) std::swap(bp, bq), std::swap(p, q);
-    E[bp][q * kB + p] += w;  // q < kC by construction
+    assert(bq == bp + 1 && q < kC && p >= kE0 && p < kE1);  // the coupling's pattern
+    E[bp][q * kB + p] += w;
   }
   // Position P becomes an identity row and column.
   void identity(std::size_t P) {
