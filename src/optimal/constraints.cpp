@@ -26,6 +26,7 @@ StageConstraints::StageConstraints(const Problem& problem, const JointPath& path
     // The per-kg coefficients only the rows and checks of a range read.
     for (PathPoint& p : ws_.points) add_payload_coefficients(problem_.arm, p);
   }
+  if (problem_.limits.torque) lim_rows_ = 4 * (1 + static_cast<int>(payload_ends_));
   // The stage midpoints, once per grid and not once per check round, where the
   // torque check needs them; here already where the tip arc length needs them too.
   const bool torque = problem_.limits.torque.has_value();
@@ -57,6 +58,10 @@ StageConstraints::StageConstraints(const Problem& problem, const JointPath& path
   ws_.tight_acceleration.assign(n_, 1.0);
   ws_.tight_torque.assign(n_, 1.0);
   ws_.tight_cap.assign(n_ + 1, kInf);
+  const auto lines = n_ * static_cast<std::size_t>(lim_rows_);
+  ws_.line_q.resize(lines);
+  ws_.line_pl.resize(lines);
+  ws_.line_pu.resize(lines);
   ws_.k.resize(n_ + 1);
   ws_.x.resize(n_ + 1);
   ws_.u.resize(n_);

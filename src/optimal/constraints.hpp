@@ -78,6 +78,14 @@ class StageConstraints {
   // x_{i+1} in the next controllable set (last). The bound x_i <= cap(i) is
   // applied in project(); x_{i+1} <= cap(i+1) is part of the next set.
   int rows(std::size_t i, Interval next, Rows& rows) const {
+    std::size_t count = static_cast<std::size_t>(stage_rows(i, rows));
+    rows[count++] = {2.0 * step(i), 1.0, next.lo, next.hi};
+    return static_cast<int>(count);
+  }
+
+  // The rows of stage i without the target set: line_count() of them.
+  int line_count() const { return lim_rows_; }
+  int stage_rows(std::size_t i, Rows& rows) const {
     const PathPoint& p0 = grid(i);
     const PathPoint& p1 = grid(i + 1);
     const double d2 = 2.0 * step(i);
@@ -101,7 +109,6 @@ class StageConstraints {
         }
       }
     }
-    rows[count++] = {d2, 1.0, next.lo, next.hi};
     return static_cast<int>(count);
   }
 
@@ -124,6 +131,7 @@ class StageConstraints {
   // alone, or the two ends of the payload range.
   std::array<double, 2> payload_shift_{0.0, 0.0};
   std::size_t payload_ends_ = 1;
+  int lim_rows_ = 4;  // rows of a stage without its target: 2 joints x 2 ends x (1 + payloads)
 };
 
 }  // namespace twolink::detail

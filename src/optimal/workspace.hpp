@@ -29,6 +29,9 @@ struct OptimalWorkspace {
   // Tightening, none on the first solve of a grid: factors per stage on the
   // acceleration and torque limits, and a further bound on x per grid point.
   std::vector<double> tight_acceleration, tight_torque, tight_cap;
+  // The lines u in [pl + q x, pu + q x] of every stage's rows (line_count() a
+  // stage, stage after stage), from the backward pass for the greedy one.
+  std::vector<double> line_q, line_pl, line_pu;
   std::vector<Interval> k;  // controllable sets
   std::vector<double> x, u;
   std::vector<StageCheck> checks;

@@ -1,0 +1,103 @@
+// The stage LPs of lp.hpp as the two passes of one solve use them: the backward
+// pass turns each stage's rows into lines u in [pl + q x, pu + q x] once and
+// keeps them per stage, and the greedy pass reads them again instead of
+// rebuilding the rows and dividing by their u coefficients a second time.
+#pragma once
+
+#include "optimal/lp.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace twolink::detail {
+
+// project() of a stage's `count` rows (without the target set) and the target
+// row next.lo <= 2 d u + x <= next.hi, on x in [0, x_cap]. Row r's line goes to
+// q[r], pl[r], pu[r]; a pure row (one that does not bound u) leaves a line that
+// bounds nothing: q = 0, pl = -inf, pu = +inf.
+[[gnu::always_inline]] inline Interval project_stage(const Rows& rows, int count, double x_cap,
+                                                     double d, Interval next, double* q, double* pl,
+                                                     double* pu) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo = 0.0, hi = x_cap;
+  // The rows' lines that bound u, then the target's (the pairs as project() forms them).
+  std::array<double, kMaxRows> lq, lpl, lpu;
+  std::size_t lines = 0;
+  bool feasible = true;
+  for (int r = 0; r < count; ++r) {
+    const Row& row = rows[static_cast<std::size_t>(r)];
+    if (pure(row, d)) {  // lo <= b x <= hi
+      q[r] = 0.0;
+      pl[r] = -kInf;
+      pu[r] = kInf;
+      if (row.b > 0.0) {
+        hi = std::min(hi, row.hi / row.b);
+        lo = std::max(lo, row.lo / row.b);
+      } else if (row.b < 0.0) {
+        hi = std::min(hi, row.lo / row.b);
+        lo = std::max(lo, row.hi / row.b);
+      } else if (row.lo > 0.0 || row.hi < 0.0) {
+        feasible = false;
+      }
+      continue;
+    }
+    const double inv = reciprocal(row.a);
+    q[r] = lq[lines] = -row.b * inv;
+    pl[r] = lpl[lines] = (row.a > 0.0 ? row.lo : row.hi) * inv;
+    pu[r] = lpu[lines] = (row.a > 0.0 ? row.hi : row.lo) * inv;
+    ++lines;
+  }
+  if (!feasible) return {kInf, -kInf};
+  // The target row {2 d, 1, next.lo, next.hi}, never pure.
+  const double inv = reciprocal(2.0 * d);
+  lq[lines] = -inv;
+  lpl[lines] = next.lo * inv;
+  lpu[lines] = next.hi * inv;
+  ++lines;
+  // As project(): the tightest bounds as fractions, divided once at the end.
+  double hi_num = hi, hi_den = 1.0, lo_num = lo, lo_den = 1.0;
+  for (std::size_t r = 0; r < lines; ++r) {
+    for (std::size_t k = r + 1; k < lines; ++k) {
+      const double slope = lq[r] - lq[k];
+      const double gap_rk = lpu[k] - lpl[r], gap_kr = lpu[r] - lpl[k];
+      if (slope > 0.0) {
+        if (gap_rk * hi_den < hi_num * slope) {
+          hi_num = gap_rk;
+          hi_den = slope;
+        }
+        if (-gap_kr * lo_den > lo_num * slope) {
+          lo_num = -gap_kr;
+          lo_den = slope;
+        }
+      } else if (slope < 0.0) {
+        if (gap_kr * hi_den < hi_num * -slope) {
+          hi_num = gap_kr;
+          hi_den = -slope;
+        }
+        if (-gap_rk * lo_den > lo_num * -slope) {
+          lo_num = -gap_rk;
+          lo_den = -slope;
+        }
+      } else if (gap_rk < 0.0 || gap_kr < 0.0) {
+        return {kInf, -kInf};
+      }
+    }
+  }
+  hi = hi_num / hi_den;
+  lo = lo_num / lo_den;
+  if (lo > hi && lo - hi <= kSetSlack * std::max(1.0, std::abs(hi))) lo = hi;
+  return {lo, hi};
+}
+
+// max_u() of the same rows and target row at x, from the lines project_stage() kept.
+[[gnu::always_inline]] inline double max_u_stage(const double* q, const double* pu, int count,
+                                                 double x, double next_hi, double d) {
+  double u = (next_hi - x) * reciprocal(2.0 * d);  // the target row always bounds u
+  for (int r = 0; r < count; ++r) u = std::min(u, pu[r] + q[r] * x);
+  return u;
+}
+
+}  // namespace twolink::detail
