@@ -1,7 +1,9 @@
 // The two-variable LP of a TOPP-RA stage (src/optimal/lp.hpp): project() against
 // brute-force vertex enumeration on seeded random LPs, max_u() against the
-// intersection of the rows' u intervals, and the degenerate rows by hand.
+// intersection of the rows' u intervals, the passes' form of both
+// (src/optimal/stage_lp.hpp) against them, and the degenerate rows by hand.
 #include "optimal/lp.hpp"
+#include "optimal/stage_lp.hpp"
 
 #include "support/random.hpp"
 
@@ -23,7 +25,9 @@ namespace {
 using twolink::detail::Interval;
 using twolink::detail::kMaxRows;
 using twolink::detail::max_u;
+using twolink::detail::max_u_stage;
 using twolink::detail::project;
+using twolink::detail::project_stage;
 using twolink::detail::Row;
 using twolink::detail::Rows;
 
@@ -187,6 +191,52 @@ TEST(LpRandom, ProjectMatchesVertexEnumeration) {
   }
   std::printf("%d non-empty and %d empty of %llu LPs\n", nonempty, emptied,
               static_cast<unsigned long long>(cases));
+}
+
+// The backward pass's project_stage() (ends found from the active lines, every
+// pair only where that does not settle) and the greedy pass's max_u_stage() from
+// the lines it keeps, against project() and max_u() of the same rows with the
+// target row {2 d, 1, next.lo, next.hi} last, and against the brute force.
+TEST(LpRandom, StageFormMatchesProject) {
+  const std::uint64_t seed = twolink::test::seed();
+  const std::uint64_t cases = twolink::test::cases(std::uint64_t{10000});
+  int nonempty = 0;
+  for (std::uint64_t c = 0; c < cases; ++c) {
+    std::mt19937_64 rng(seed + c);
+    RandomLp lp = random_lp(rng);
+    // The stage's own rows: at most kMaxRows - 1, then the target.
+    const int own = std::min(lp.count, kMaxRows - 1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double next_lo = unit(rng) < 0.3 ? 0.0 : 2.0 * unit(rng);
+    const Interval next{next_lo, next_lo + (unit(rng) < 0.1 ? 0.0 : 3.0 * unit(rng))};
+    lp.rows[static_cast<std::size_t>(own)] = {2.0 * lp.d, 1.0, next.lo, next.hi};
+    lp.count = own + 1;
+    SCOPED_TRACE(twolink::test::reproduce(seed + c) + "\n" + describe(lp));
+    std::vector<double> q(kMaxRows), pl(kMaxRows), pu(kMaxRows);
+    const Interval k =
+        project_stage(lp.rows, own, lp.x_cap, lp.d, next, q.data(), pl.data(), pu.data());
+    const Interval reference = project(lp.rows, lp.count, lp.x_cap, lp.d);
+    const double tol = kMatch * std::max(1.0, lp.x_cap);
+    if (empty(reference)) {
+      ASSERT_TRUE(empty(k)) << "project_stage = [" << k.lo << ", " << k.hi << "]";
+      continue;
+    }
+    ASSERT_FALSE(empty(k)) << "project = [" << reference.lo << ", " << reference.hi << "]";
+    ++nonempty;
+    ASSERT_NEAR(k.lo, reference.lo, tol);
+    ASSERT_NEAR(k.hi, reference.hi, tol);
+    if (const auto expected = brute_force(lp.rows, lp.count, lp.x_cap)) {
+      ASSERT_NEAR(k.lo, expected->lo, tol);
+      ASSERT_NEAR(k.hi, expected->hi, tol);
+    }
+    for (const double w : {0.0, 0.3, 1.0}) {
+      const double x = k.lo + w * (k.hi - k.lo);
+      const double u = max_u_stage(q.data(), pu.data(), own, x, next.hi, lp.d);
+      const double u_rows = max_u(lp.rows, lp.count, x, lp.d);
+      ASSERT_NEAR(u, u_rows, 1e-9 * std::max(1.0, std::abs(u_rows)));
+    }
+  }
+  EXPECT_GT(nonempty, static_cast<int>(cases / 4));
 }
 
 Rows make_rows(std::initializer_list<Row> list) {

@@ -225,11 +225,31 @@ bool tighten(std::size_t stage_count, OptimalWorkspace& ws) {
 }
 
 bool acceleration_bound(const StageConstraints& stages, const OptimalWorkspace& ws, std::size_t i) {
+  const int count = stages.line_count();  // the rows without the target
+  const std::size_t at = i * static_cast<std::size_t>(count);
+  const double u = ws.u[i], x = ws.x[i];
+  // From the lines the last backward pass kept: a u + b x within kActiveRow of
+  // the row's range from hi or lo is u within kActiveRow (pu - pl) of pu + q x
+  // or pl + q x. A pure row's line bounds nothing: such a stage reads its rows.
+  bool pure_row = false;
+  for (int r = 0; r < count; ++r) {
+    const double q = ws.line_q[at + static_cast<std::size_t>(r)];
+    const double pl = ws.line_pl[at + static_cast<std::size_t>(r)];
+    const double pu = ws.line_pu[at + static_cast<std::size_t>(r)];
+    if (!std::isfinite(pu)) {
+      pure_row = true;
+      continue;
+    }
+    const double tol = kActiveRow * (pu - pl);
+    if (u >= pu + q * x - tol || u <= pl + q * x + tol) return true;
+  }
+  if (!pure_row) return false;
   Rows rows{};
-  const int count = stages.rows(i, ws.k[i + 1], rows) - 1;  // without the target row
+  stages.stage_rows(i, rows);
   for (int r = 0; r < count; ++r) {
     const Row& row = rows[static_cast<std::size_t>(r)];
-    const double value = row.a * ws.u[i] + row.b * ws.x[i];
+    if (!pure(row, stages.step(i))) continue;
+    const double value = row.a * u + row.b * x;
     const double tol = kActiveRow * (row.hi - row.lo);
     if (value >= row.hi - tol || value <= row.lo + tol) return true;
   }

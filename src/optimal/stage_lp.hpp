@@ -11,8 +11,75 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 
 namespace twolink::detail {
+
+// Where the lines u in [pl_k + q_k x, pu_k + q_k x] leave room for u: the gap
+// f(x) = min_k (pu_k + q_k x) - max_k (pl_k + q_k x) at x, and the lines that
+// attain the minimum (upper) and the maximum (lower).
+struct Envelope {
+  double gap;
+  std::size_t upper, lower;
+};
+[[gnu::always_inline]] inline Envelope envelope(const double* q, const double* pl, const double* pu,
+                                                std::size_t lines, double x) {
+  Envelope e{0.0, 0, 0};
+  double u = pu[0] + q[0] * x, l = pl[0] + q[0] * x;
+  for (std::size_t k = 1; k < lines; ++k) {
+    const double uk = pu[k] + q[k] * x, lk = pl[k] + q[k] * x;
+    if (uk < u) {
+      u = uk;
+      e.upper = k;
+    }
+    if (lk > l) {
+      l = lk;
+      e.lower = k;
+    }
+  }
+  e.gap = u - l;
+  return e;
+}
+
+// Newton steps of the search below before it leaves the set to the pairs.
+constexpr int kMaxEndSteps = 16;
+
+// The x in [lo, hi] (finite) with f(x) >= 0: an interval, since f is concave.
+// Each end is where the two lines active there cross, found by Newton's method
+// on the piecewise linear f from the outside (it ends on the right pieces in a
+// few steps, typically none or one): a few passes over the lines instead of
+// every pair of them. The crossing is the quotient project() forms for that
+// pair, so both agree. nullopt where the set is empty or the steps do not
+// settle: the caller then takes every pair, as project() does, with its
+// treatment of a set that closes up to round-off.
+[[gnu::always_inline]] inline std::optional<Interval> search_ends(const double* q, const double* pl,
+                                                                  const double* pu,
+                                                                  std::size_t lines, double lo,
+                                                                  double hi) {
+  if (!std::isfinite(hi) || !(lo <= hi)) return std::nullopt;
+  // The crossing of lower line a with upper line b: the end of the set that
+  // they bound, moving from x towards the set.
+  const auto end_from = [&](double x, bool upper_end) -> std::optional<double> {
+    Envelope e = envelope(q, pl, pu, lines, x);
+    if (e.gap >= 0.0) return x;
+    for (int step = 0; step < kMaxEndSteps; ++step) {
+      const std::size_t a = e.lower, b = e.upper;
+      const double den = q[a] - q[b];  // f falls (upper end) or rises (lower end) as x grows
+      if (upper_end ? !(den > 0.0) : !(den < 0.0)) return std::nullopt;
+      const double next = (pu[b] - pl[a]) / den;
+      if (!(next >= lo && next <= hi)) return std::nullopt;
+      const Envelope at = envelope(q, pl, pu, lines, next);
+      if (at.gap >= 0.0 || (at.upper == b && at.lower == a)) return next;
+      e = at;
+    }
+    return std::nullopt;
+  };
+  const auto top = end_from(hi, true);
+  if (!top) return std::nullopt;
+  const auto bottom = end_from(lo, false);
+  if (!bottom || !(*bottom <= *top)) return std::nullopt;
+  return Interval{*bottom, *top};
+}
 
 // project() of a stage's `count` rows (without the target set) and the target
 // row next.lo <= 2 d u + x <= next.hi, on x in [0, x_cap]. Row r's line goes to
@@ -57,6 +124,8 @@ namespace twolink::detail {
   lpl[lines] = next.lo * inv;
   lpu[lines] = next.hi * inv;
   ++lines;
+  if (const auto found = search_ends(lq.data(), lpl.data(), lpu.data(), lines, lo, hi))
+    return *found;
   // As project(): the tightest bounds as fractions, divided once at the end.
   double hi_num = hi, hi_den = 1.0, lo_num = lo, lo_den = 1.0;
   for (std::size_t r = 0; r < lines; ++r) {
