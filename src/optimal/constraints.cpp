@@ -58,10 +58,13 @@ StageConstraints::StageConstraints(const Problem& problem, const JointPath& path
   ws_.tight_acceleration.assign(n_, 1.0);
   ws_.tight_torque.assign(n_, 1.0);
   ws_.tight_cap.assign(n_ + 1, kInf);
-  const auto lines = n_ * static_cast<std::size_t>(lim_rows_);
-  ws_.line_q.resize(lines);
-  ws_.line_pl.resize(lines);
-  ws_.line_pu.resize(lines);
+  // The lines are read stage by stage only: they grow and never shrink, so that
+  // the refined grid after the base one does not zero them again in every plan.
+  if (const auto lines = n_ * static_cast<std::size_t>(lim_rows_); ws_.line_q.size() < lines) {
+    ws_.line_q.resize(lines);
+    ws_.line_pl.resize(lines);
+    ws_.line_pu.resize(lines);
+  }
   ws_.k.resize(n_ + 1);
   ws_.x.resize(n_ + 1);
   ws_.u.resize(n_);

@@ -77,6 +77,9 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
   const PathPoint& p1 = stages.grid(i + 1);
   const double d = stages.step(i), x0 = ws.x[i], u = ws.u[i];
   StageCheck c;
+  // sdot at the stage's ends, for both joints.
+  const double sdot0 = std::sqrt(std::max(0.0, x0)),
+               sdot1 = std::sqrt(std::max(0.0, x0 + 2.0 * u * d));
   for (int j = 0; j < 2; ++j) {
     // On the stage (r = s - s_i): phi_s = d1 + d2 r + 3 c3 r^2, phi_ss = d2 + 6 c3 r,
     // x = x0 + 2 u r, so phi'' = phi_s u + phi_ss x = e0 + e1 r + e2 r^2 exactly.
@@ -90,7 +93,8 @@ TWOLINK_HOT_PATH StageCheck check_stage(const StageConstraints& stages, const Op
       return std::abs(ds * std::sqrt(std::max(0.0, x0 + 2.0 * u * r)));
     };
     double a_max = std::max(std::abs(e0), std::abs(acc(d)));
-    double v_max = std::max(vel(0.0), vel(d));
+    const double ds1 = (3.0 * c3 * d + p0.d2[j]) * d + p0.d1[j];
+    double v_max = std::max(std::abs(p0.d1[j]) * sdot0, std::abs(ds1) * sdot1);
     const auto inside = [d](double r) { return r > 0.0 && r < d; };
     if (e2 != 0.0) {
       const double vertex = -e1 / (2.0 * e2);
@@ -205,6 +209,7 @@ bool tighten(std::size_t stage_count, OptimalWorkspace& ws) {
       ws.tight_acceleration[i] /= c.acceleration_ratio * (1.0 + kTightenMargin);
     if (over(c.torque_ratio)) ws.tight_torque[i] /= c.torque_ratio * (1.0 + kTightenMargin);
     const bool fast = c.profile_excess > kProfileRefineExcess;
+    if (!over(c.worst()) && !fast) continue;  // most stages: nothing to tighten
     const double speed = std::max(c.velocity_ratio, fast ? c.profile_ratio : 0.0);
     // Scaling x at both ends of a stage by f scales x (linear) and u on it by
     // f, so speeds by sqrt(f) and accelerations by f: this also helps where
@@ -215,11 +220,9 @@ bool tighten(std::size_t stage_count, OptimalWorkspace& ws) {
     const double f = std::min({1.0, inverse(speed * speed), inverse(c.acceleration_ratio),
                                inverse(c.torque_ratio)}) /
                      (1.0 + kTightenMargin);
-    if (over(c.worst()) || fast) {
-      ws.tight_cap[i] = std::min(ws.tight_cap[i], f * ws.x[i]);
-      ws.tight_cap[i + 1] = std::min(ws.tight_cap[i + 1], f * ws.x[i + 1]);
-    }
-    any = any || over(c.worst()) || fast;
+    ws.tight_cap[i] = std::min(ws.tight_cap[i], f * ws.x[i]);
+    ws.tight_cap[i + 1] = std::min(ws.tight_cap[i + 1], f * ws.x[i + 1]);
+    any = true;
   }
   return any;
 }

@@ -41,6 +41,38 @@ struct Envelope {
   return e;
 }
 
+// envelope() at two values of x, in one pass over the lines.
+[[gnu::always_inline]] inline std::array<Envelope, 2> envelopes(const double* q, const double* pl,
+                                                                const double* pu, std::size_t lines,
+                                                                double x0, double x1) {
+  std::array<Envelope, 2> e{};
+  double u0 = pu[0] + q[0] * x0, l0 = pl[0] + q[0] * x0;
+  double u1 = pu[0] + q[0] * x1, l1 = pl[0] + q[0] * x1;
+  for (std::size_t k = 1; k < lines; ++k) {
+    const double uk0 = pu[k] + q[k] * x0, lk0 = pl[k] + q[k] * x0;
+    const double uk1 = pu[k] + q[k] * x1, lk1 = pl[k] + q[k] * x1;
+    if (uk0 < u0) {
+      u0 = uk0;
+      e[0].upper = k;
+    }
+    if (lk0 > l0) {
+      l0 = lk0;
+      e[0].lower = k;
+    }
+    if (uk1 < u1) {
+      u1 = uk1;
+      e[1].upper = k;
+    }
+    if (lk1 > l1) {
+      l1 = lk1;
+      e[1].lower = k;
+    }
+  }
+  e[0].gap = u0 - l0;
+  e[1].gap = u1 - l1;
+  return e;
+}
+
 // Newton steps of the search below before it leaves the set to the pairs.
 constexpr int kMaxEndSteps = 16;
 
@@ -59,8 +91,7 @@ constexpr int kMaxEndSteps = 16;
   if (!std::isfinite(hi) || !(lo <= hi)) return std::nullopt;
   // The crossing of lower line a with upper line b: the end of the set that
   // they bound, moving from x towards the set.
-  const auto end_from = [&](double x, bool upper_end) -> std::optional<double> {
-    Envelope e = envelope(q, pl, pu, lines, x);
+  const auto end_from = [&](double x, Envelope e, bool upper_end) -> std::optional<double> {
     if (e.gap >= 0.0) return x;
     for (int step = 0; step < kMaxEndSteps; ++step) {
       const std::size_t a = e.lower, b = e.upper;
@@ -74,9 +105,10 @@ constexpr int kMaxEndSteps = 16;
     }
     return std::nullopt;
   };
-  const auto top = end_from(hi, true);
+  const auto [at_hi, at_lo] = envelopes(q, pl, pu, lines, hi, lo);
+  const auto top = end_from(hi, at_hi, true);
   if (!top) return std::nullopt;
-  const auto bottom = end_from(lo, false);
+  const auto bottom = end_from(lo, at_lo, false);
   if (!bottom || !(*bottom <= *top)) return std::nullopt;
   return Interval{*bottom, *top};
 }
