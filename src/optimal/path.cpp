@@ -3,7 +3,6 @@
 #include <twolink/dynamics.hpp>
 
 #include "check.hpp"
-#include "multiversion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +10,7 @@
 
 namespace twolink::detail {
 
-// Compiled for x86-64-v3 too (multiversion.hpp): its multiply-adds fuse there.
-TWOLINK_HOT_PATH PathPoint path_point(const ArmParams& arm, const JointPath& path,
-                                      std::size_t piece, double s) {
+PathPoint path_point(const ArmParams& arm, const JointPath& path, std::size_t piece, double s) {
   PathPoint p;  // every field is set below (a zeroing store first stalls the ones that follow)
   p.s = s;
   p.piece = piece;
