@@ -28,17 +28,20 @@ PathPoint path_point(const ArmParams& arm, const JointPath& path, std::size_t pi
   const double s1 = std::sin(p.phi[0]), c1 = std::cos(p.phi[0]);
   const double s2 = std::sin(p.phi[1]), c2 = std::cos(p.phi[1]);
   const double s12 = s1 * c2 + c1 * s2, c12 = c1 * c2 - s1 * s2;
-  const Vec2 tip(-(arm.l1 * s1 + arm.l2 * s12) * p.d1[0] - arm.l2 * s12 * p.d1[1],
-                 (arm.l1 * c1 + arm.l2 * c12) * p.d1[0] + arm.l2 * c12 * p.d1[1]);
-  p.w = tip.norm();
+  // Scalars, not Eigen's 2-vector products: those pack pairs of scalars through
+  // memory, and each such load stalls on the two stores before it. The sums are
+  // formed in Eigen's order (J phi_s, then M phi_s and M phi_ss column by column).
+  const double p1 = p.d1[0], p2 = p.d1[1], q1 = p.d2[0], q2 = p.d2[1];
+  const double tip_y = -(arm.l1 * s1 + arm.l2 * s12) * p1 - arm.l2 * s12 * p2;
+  const double tip_z = (arm.l1 * c1 + arm.l2 * c12) * p1 + arm.l2 * c12 * p2;
+  p.w = std::sqrt(tip_y * tip_y + tip_z * tip_z);
   // method.md section 6 with phi' = phi_s sdot and phi'' = phi_s u + phi_ss x; the
   // velocity-quadratic part of Q is then (-a13 (2 p1 + p2) p2, a13 p1^2) x.
   const auto a = dynamics_coefficients(arm, s2, c2, c1, c12);
-  Mat2 m;
-  m << a.a11, a.a12, a.a12, a.a22;
-  p.A = m * p.d1;
-  p.B = m * p.d2 + Vec2(-a.a13 * (2.0 * p.d1[0] + p.d1[1]) * p.d1[1], a.a13 * p.d1[0] * p.d1[0]);
-  p.g = Vec2(a.a14, a.a24) * arm.g;
+  p.A = Vec2(a.a11 * p1 + a.a12 * p2, a.a12 * p1 + a.a22 * p2);
+  p.B = Vec2((a.a11 * q1 + a.a12 * q2) + -a.a13 * (2.0 * p1 + p2) * p2,
+             (a.a12 * q1 + a.a22 * q2) + a.a13 * p1 * p1);
+  p.g = Vec2(a.a14 * arm.g, a.a24 * arm.g);
   // The payload's share stays zero unless a payload range asks for it
   // (add_payload_coefficients): most plans have none, and it costs a second set
   // of dynamics coefficients per point.
