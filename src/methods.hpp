@@ -7,15 +7,20 @@
 #include <twolink/options.hpp>
 #include <twolink/problem.hpp>
 #include <twolink/result.hpp>
+#include <twolink/speed_fit.hpp>
 #include <twolink/trajectory.hpp>
 
 #include "jerk/workspace.hpp"
 #include "optimal/workspace.hpp"
+#include "paper/knot_angles.hpp"
 
 namespace twolink::detail {
 
 struct PaperWorkspace : MethodWorkspace {
   TrajectoryWorkspace trajectory;
+  SpeedFitWorkspace speed_fit;
+  KnotAngleCache knot_angles;
+  std::vector<double> knot_times;  // [s] the initial, evenly spaced ones
 };
 
 struct OptimalMethodWorkspace : MethodWorkspace {

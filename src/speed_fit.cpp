@@ -58,8 +58,20 @@ namespace {
 // computed once, with one sine and cosine a knot.
 class KnotSpeedEvaluator {
  public:
-  KnotSpeedEvaluator(const ArmParams& arm, const std::vector<Vec2>& knot_angles)
-      : solver_(knot_angles), l1_(arm.l1) {
+  KnotSpeedEvaluator() = default;
+  KnotSpeedEvaluator(const ArmParams& arm, const std::vector<Vec2>& knot_angles) {
+    reset(arm, knot_angles);
+  }
+
+  /// For `arm` and `knot_angles`; nothing is recomputed when they are the ones
+  /// of the last call (a Planner fitting the same path again).
+  void reset(const ArmParams& arm, const std::vector<Vec2>& knot_angles) {
+    if (arm.l1 == l1_ && arm.l2 == l2_ && knot_angles == angles_) return;
+    solver_.reset(knot_angles);
+    l1_ = arm.l1;
+    l2_ = arm.l2;
+    angles_ = knot_angles;
+    link1_frame_.clear();
     link1_frame_.reserve(knot_angles.size());
     for (const Vec2& phi : knot_angles)
       link1_frame_.emplace_back(-arm.l2 * std::sin(phi[1]), arm.l2 * std::cos(phi[1]));
@@ -92,12 +104,27 @@ class KnotSpeedEvaluator {
   }
 
   detail::RestSplineSolver solver_;
-  double l1_;
+  // NaN (never equal) until the first reset.
+  double l1_ = ArmParams::kUnset, l2_ = ArmParams::kUnset;  // [m]
+  std::vector<Vec2> angles_;       // the knot angles of the last reset [rad]
   std::vector<Vec2> link1_frame_;  // (-l2 sin phi2, l2 cos phi2) at each knot
   std::vector<Vec2> velocities_;
 };
 
 }  // namespace
+
+namespace detail {
+// The fit's buffers, kept between fits.
+struct SpeedFitScratch {
+  KnotSpeedEvaluator evaluator;
+  std::vector<double> lambda_bar, target, error, intervals;
+};
+}  // namespace detail
+
+SpeedFitWorkspace::SpeedFitWorkspace() : scratch_(std::make_unique<detail::SpeedFitScratch>()) {}
+SpeedFitWorkspace::~SpeedFitWorkspace() = default;
+SpeedFitWorkspace::SpeedFitWorkspace(SpeedFitWorkspace&&) noexcept = default;
+SpeedFitWorkspace& SpeedFitWorkspace::operator=(SpeedFitWorkspace&&) noexcept = default;
 
 std::vector<double> knot_tip_speeds(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
                                     const std::vector<double>& knot_times) {
@@ -174,11 +201,19 @@ int select_best_iteration(const std::vector<SpeedFitIteration>& history, double 
   return on_plateau >= 2 ? best : least_at;
 }
 
-TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
-                                                  const std::vector<Vec2>& knot_angles,
-                                                  const std::vector<double>& initial_knot_times,
-                                                  const SpeedProfile& profile,
-                                                  const SpeedFitOptions& options) {
+SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
+                                 const std::vector<double>& initial_knot_times,
+                                 const SpeedProfile& profile, const SpeedFitOptions& options) {
+  SpeedFitWorkspace workspace;
+  SpeedFitResult result;
+  fit_speed_profile(arm, knot_angles, initial_knot_times, profile, options, workspace, result);
+  return result;
+}
+
+TWOLINK_HOT_PATH void fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
+                                        const std::vector<double>& initial_knot_times,
+                                        const SpeedProfile& profile, const SpeedFitOptions& options,
+                                        SpeedFitWorkspace& workspace, SpeedFitResult& result) {
   validate(options);
   validate(profile, knot_angles.size());
   const std::size_t n = knot_angles.size();
@@ -188,17 +223,25 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
                      " knot times for " + std::to_string(n) + " knot angles");
   detail::check_increasing("speed fit: knot times", "t", initial_knot_times);
   const auto iterations = static_cast<std::size_t>(options.iterations) + 1;
-  SpeedFitResult result;
+  result.history.clear();
   result.history.reserve(iterations);
+  result.best_iteration = 0;
   // Every entry is written below: Eigen does not spend time zeroing them.
   result.knots.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(2 * iterations));
   std::copy(initial_knot_times.begin(), initial_knot_times.end(), result.knots.col(0).data());
   // Buffers reused by every iteration; each iteration's knot times and speeds are
   // written in place into the history.
-  std::vector<double> lambda_bar(n - 1), target, error, intervals(n - 1);
+  detail::SpeedFitScratch& scratch = workspace.scratch();
+  std::vector<double>& lambda_bar = scratch.lambda_bar;
+  std::vector<double>& target = scratch.target;
+  std::vector<double>& error = scratch.error;
+  std::vector<double>& intervals = scratch.intervals;
+  lambda_bar.resize(n - 1);
+  intervals.resize(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i)
     intervals[i] = initial_knot_times[i + 1] - initial_knot_times[i];
-  KnotSpeedEvaluator evaluator(arm, knot_angles);
+  KnotSpeedEvaluator& evaluator = scratch.evaluator;
+  evaluator.reset(arm, knot_angles);
   for (int k = 0;; ++k) {
     detail::check_stop("between the speed-fit iterations");
     const std::span<double> times(result.knots.col(Eigen::Index{2} * k).data(), n);
@@ -234,7 +277,6 @@ TWOLINK_HOT_PATH SpeedFitResult fit_speed_profile(const ArmParams& arm,
     for (std::size_t i = 0; i + 1 < n; ++i) next[i + 1] = next[i] + intervals[i];
   }
   result.best_iteration = select_best_iteration(result.history, options.plateau);
-  return result;
 }
 
 }  // namespace twolink

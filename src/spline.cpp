@@ -207,11 +207,17 @@ void CubicSpline::build_coefficients() {
 }
 
 CubicSpline CubicSpline::scaled_in_x(double factor) const {
+  CubicSpline out;
+  scaled_in_x(factor, out);
+  return out;
+}
+
+void CubicSpline::scaled_in_x(double factor, CubicSpline& out) const {
   detail::require_positive("spline scale factor", factor);
   // y(x / factor): the knots move to factor x_i, the k-th derivative scales by
   // factor^-k. Exactly the spline a refit on the scaled knots gives (the end
-  // conditions scale the same way), without solving again.
-  CubicSpline out;
+  // conditions scale the same way), without solving again. Element by element,
+  // so that `out` may be this spline.
   out.x_.resize(x_.size());
   for (std::size_t i = 0; i < x_.size(); ++i) out.x_[i] = factor * x_[i];
   out.y_ = y_;
@@ -221,7 +227,6 @@ CubicSpline CubicSpline::scaled_in_x(double factor) const {
   out.c_.resize(c_.size());
   for (std::size_t i = 0; i < c_.size(); ++i)
     out.c_[i] = {c_[i][0] * f3, c_[i][1] * f2, c_[i][2] * f1, c_[i][3]};
-  return out;
 }
 
 std::size_t CubicSpline::piece_of(double x) const {

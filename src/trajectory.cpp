@@ -3,6 +3,7 @@
 #include "check.hpp"
 #include "rest_spline.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace twolink {
@@ -22,37 +23,57 @@ JointTrajectory::JointTrajectory(std::vector<double> knot_times,
 JointTrajectory::JointTrajectory(std::vector<double> knot_times,
                                  const std::vector<Vec2>& knot_angles,
                                  TrajectoryWorkspace& workspace) {
-  if (knot_times.size() != knot_angles.size())
+  refit(knot_times, knot_angles, workspace);
+}
+
+void JointTrajectory::refit(std::span<const double> knot_times,
+                            const std::vector<Vec2>& knot_angles, TrajectoryWorkspace& workspace) {
+  const std::size_t n = knot_angles.size();
+  if (knot_times.size() != n)
     throw InputError("trajectory: " + std::to_string(knot_times.size()) + " knot times for " +
-                     std::to_string(knot_angles.size()) + " knot angles");
-  std::array<std::vector<double>, 2> angle;
-  for (int j = 0; j < 2; ++j) {
-    angle[j].resize(knot_angles.size());
-    for (std::size_t i = 0; i < knot_angles.size(); ++i) angle[j][i] = knot_angles[i][j];
+                     std::to_string(n) + " knot angles");
+  // Copies first: `knot_times` may be this trajectory's own, and a throw below
+  // leaves the splines untouched.
+  std::vector<double>& times = workspace.times_;
+  times.assign(knot_times.begin(), knot_times.end());
+  auto& angle = workspace.angles_;
+  for (std::size_t j = 0; j < 2; ++j) {
+    angle[j].resize(n);
+    for (std::size_t i = 0; i < n; ++i) angle[j][i] = knot_angles[i][static_cast<Eigen::Index>(j)];
   }
   // The solve below divides by the knot intervals: check the data first.
-  detail::check_spline_data(knot_times, angle[0]);
-  detail::check_spline_data(knot_times, angle[1]);
+  detail::check_spline_data(times, angle[0]);
+  detail::check_spline_data(times, angle[1]);
   // Clamped ends, both joints in one solve: the arm starts and ends at rest.
   auto& solver = *workspace.solver_;
   auto& velocities = workspace.velocities_;
   solver.reset(knot_angles);
-  solver.knot_velocities(knot_times, velocities);
-  std::array<std::vector<double>, 2> slopes;
-  for (int j = 0; j < 2; ++j) {
-    slopes[j].resize(velocities.size());
-    for (std::size_t i = 0; i < velocities.size(); ++i) slopes[j][i] = velocities[i][j];
+  solver.knot_velocities(times, velocities);
+  bool finite = true;
+  for (const Vec2& v : velocities) finite &= std::isfinite(v[0]) && std::isfinite(v[1]);
+  for (std::size_t i = 0; !finite && i < n; ++i)
+    for (const double v : {velocities[i][0], velocities[i][1]})
+      detail::require_finite([i] { return "spline slope[" + std::to_string(i) + "]"; }, v);
+  // The checked copies become the splines' data; the old data is the next call's scratch.
+  splines_[0].x_.swap(times);
+  splines_[1].x_ = splines_[0].x_;
+  for (std::size_t j = 0; j < 2; ++j) {
+    CubicSpline& s = splines_[j];
+    s.y_.swap(angle[j]);
+    s.slopes_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) s.slopes_[i] = velocities[i][static_cast<Eigen::Index>(j)];
+    s.build_coefficients();
   }
-  // Joint 1 takes a copy of the knot times, joint 2 the times themselves.
-  splines_[0] = CubicSpline::hermite(knot_times, std::move(angle[0]), std::move(slopes[0]));
-  splines_[1] =
-      CubicSpline::hermite(std::move(knot_times), std::move(angle[1]), std::move(slopes[1]));
 }
 
 JointTrajectory JointTrajectory::time_scaled(double lambda) const {
   JointTrajectory out;
-  for (std::size_t j = 0; j < 2; ++j) out.splines_[j] = splines_[j].scaled_in_x(lambda);
+  time_scaled(lambda, out);
   return out;
+}
+
+void JointTrajectory::time_scaled(double lambda, JointTrajectory& out) const {
+  for (std::size_t j = 0; j < 2; ++j) splines_[j].scaled_in_x(lambda, out.splines_[j]);
 }
 
 Vec2 JointTrajectory::position(double t) const { return {splines_[0](t, 0), splines_[1](t, 0)}; }
@@ -70,12 +91,17 @@ Vec2 JointTrajectory::max_abs_acceleration() const {
 }
 
 std::vector<double> uniform_knot_times(std::size_t knot_count, double tf) {
+  std::vector<double> t;
+  uniform_knot_times(knot_count, tf, t);
+  return t;
+}
+
+void uniform_knot_times(std::size_t knot_count, double tf, std::vector<double>& t) {
   if (knot_count < 2) throw InputError("need at least 2 knots, got " + std::to_string(knot_count));
   detail::require_positive("tf", tf);
-  std::vector<double> t(knot_count);
+  t.resize(knot_count);
   const double n1 = static_cast<double>(knot_count - 1);
   for (std::size_t i = 0; i < knot_count; ++i) t[i] = static_cast<double>(i) * tf / n1;
-  return t;
 }
 
 }  // namespace twolink

@@ -7,6 +7,7 @@
 #include <twolink/profile.hpp>
 
 #include <array>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -97,6 +98,32 @@ struct SpeedFitResult {
 SpeedFitResult fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
                                  const std::vector<double>& initial_knot_times,
                                  const SpeedProfile& profile, const SpeedFitOptions& options = {});
+
+namespace detail {
+struct SpeedFitScratch;
+}
+
+/// Scratch space of the fit, reused across fits (a Planner planning again and
+/// again): its buffers keep their capacity, and the per-knot terms of the tip
+/// speed are kept while the arm's lengths and the knot angles stay the same.
+class SpeedFitWorkspace {
+ public:
+  SpeedFitWorkspace();
+  ~SpeedFitWorkspace();
+  SpeedFitWorkspace(SpeedFitWorkspace&&) noexcept;
+  SpeedFitWorkspace& operator=(SpeedFitWorkspace&&) noexcept;
+  detail::SpeedFitScratch& scratch() { return *scratch_; }
+
+ private:
+  std::unique_ptr<detail::SpeedFitScratch> scratch_;
+};
+
+/// The same fit into `result` (its history and matrix reuse their storage), with
+/// caller-owned scratch space.
+void fit_speed_profile(const ArmParams& arm, const std::vector<Vec2>& knot_angles,
+                       const std::vector<double>& initial_knot_times, const SpeedProfile& profile,
+                       const SpeedFitOptions& options, SpeedFitWorkspace& workspace,
+                       SpeedFitResult& result);
 
 /// The selection rule of method.md section 5 step 5, on a history.
 int select_best_iteration(const std::vector<SpeedFitIteration>& history, double plateau);

@@ -82,6 +82,8 @@ class CubicSpline {
   /// factor x_i when the end conditions are zero slopes or curvatures or
   /// not-a-knot (time scaling of a trajectory).
   CubicSpline scaled_in_x(double factor) const;
+  /// The same into `out` (which may be this spline), its storage reused.
+  void scaled_in_x(double factor, CubicSpline& out) const;
 
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
@@ -93,6 +95,7 @@ class CubicSpline {
   std::size_t piece_of(double x) const;
 
  private:
+  friend class JointTrajectory;  // refits both joints' splines in place
   PieceExtrema piece_derivative_extrema(std::size_t i, int order) const;
   void build_coefficients();  // c_ from x_, y_, slopes_
 

@@ -5,7 +5,9 @@
 #include <twolink/spline.hpp>
 #include <twolink/types.hpp>
 
+#include <array>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace twolink {
@@ -26,6 +28,10 @@ class TrajectoryWorkspace {
   friend class JointTrajectory;
   std::unique_ptr<detail::RestSplineSolver> solver_;
   std::vector<Vec2> velocities_;
+  // Checked copies of the knot times and of each joint's angles, swapped into
+  // the splines by JointTrajectory::refit.
+  std::vector<double> times_;
+  std::array<std::vector<double>, 2> angles_;
 };
 
 class JointTrajectory {
@@ -37,8 +43,16 @@ class JointTrajectory {
   JointTrajectory(std::vector<double> knot_times, const std::vector<Vec2>& knot_angles,
                   TrajectoryWorkspace& workspace);
 
+  /// Fits both splines again, as the constructor does, reusing their storage (no
+  /// allocation once they have held N knots). On bad input it throws and this
+  /// trajectory stays as it was.
+  void refit(std::span<const double> knot_times, const std::vector<Vec2>& knot_angles,
+             TrajectoryWorkspace& workspace);
+
   /// The same motion, `lambda` times slower: phi(t / lambda) (paper eq. 15).
   JointTrajectory time_scaled(double lambda) const;
+  /// The same into `out` (which may be this trajectory), its storage reused.
+  void time_scaled(double lambda, JointTrajectory& out) const;
 
   Vec2 position(double t) const;      // [rad]
   Vec2 velocity(double t) const;      // [rad/s]
@@ -58,5 +72,7 @@ class JointTrajectory {
 
 /// Evenly spaced knot times t_i = (i-1) tf/(N-1) (method.md section 2).
 std::vector<double> uniform_knot_times(std::size_t knot_count, double tf);
+/// The same into `t`, its storage reused.
+void uniform_knot_times(std::size_t knot_count, double tf, std::vector<double>& t);
 
 }  // namespace twolink

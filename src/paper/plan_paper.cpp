@@ -7,6 +7,7 @@
 #include "tip_speed.hpp"
 
 #include <algorithm>
+#include <any>
 #include <cmath>
 
 namespace twolink {
@@ -71,27 +72,34 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PaperWorksp
   Motion motion = std::move(result.motion);
   Problem kept_problem = std::move(result.problem);
   std::vector<double> knot_times = std::move(result.knot_times);
+  std::vector<Vec2> knot_angles = std::move(result.knot_angles);
+  // So do the last plan's details: every field of them is set again below.
+  PaperDetails d;
+  if (auto* last = std::any_cast<PaperDetails>(&result.details)) d = std::move(*last);
   result = Result{};
   result.method = Method::paper;
   kept_problem = problem;
   result.problem = std::move(kept_problem);
-  PaperDetails d;
   d.options = options;
   d.initial_tf = options.tf.value_or(kAutoInitialTf);
-  // 1. Inverse kinematics of the knots (eqs. 4-7).
-  result.knot_angles = inverse_kinematics(problem.arm, problem.knots, problem.elbow);
+  // 1. Inverse kinematics of the knots (eqs. 4-7), solved again only for new knots.
+  const std::vector<Vec2>& angles = ws.knot_angles.of(problem);
+  knot_angles.assign(angles.begin(), angles.end());
+  result.knot_angles = std::move(knot_angles);
   // The motion starts and ends at rest: gravity beyond a torque limit there admits
   // no motion, for this method as for every other.
   for (const std::size_t k : {std::size_t{0}, problem.knots.size() - 1}) {
-    if (auto why = gravity_at_rest_excess(problem, result.knot_angles[k], k)) {
+    if (auto why = gravity_at_rest_excess(problem, angles[k], k)) {
       result.status = {StatusCode::infeasible, std::move(*why)};
-      result.details = std::move(d);
+      auto& none = result.details.emplace<PaperDetails>();
+      none.options = options;
+      none.initial_tf = d.initial_tf;
       return;
     }
   }
   // 2. Clamped splines on evenly spaced knot times (eq. 8).
-  d.initial = JointTrajectory(uniform_knot_times(problem.knots.size(), d.initial_tf),
-                              result.knot_angles, ws.trajectory);
+  uniform_knot_times(problem.knots.size(), d.initial_tf, ws.knot_times);
+  d.initial.refit(ws.knot_times, angles, ws.trajectory);
   d.initial_peaks = peaks_of(d.initial);
   // 3. Linear time scaling (eqs. 9-15); "auto" lets lambda fall below 1.
   d.linear = linear_scaling(d.initial_peaks.max_velocity, d.initial_peaks.max_acceleration,
@@ -108,14 +116,15 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PaperWorksp
   if (!(d.linear.lambda * d.initial.duration() <= kMaxTf))
     throw InputError(too_long_message(problem, d.linear, d.linear.lambda * d.initial.duration()));
   // The spline refitted on lambda t is the old one in t / lambda (method.md 3).
-  d.scaled = d.initial.time_scaled(d.linear.lambda);
+  d.initial.time_scaled(d.linear.lambda, d.scaled);
   // 4. Nonlinear time scaling towards the profile (eqs. 16-21).
   if (problem.profile) {
-    d.speed_fit = fit_speed_profile(problem.arm, result.knot_angles, d.scaled.knot_times(),
-                                    *problem.profile, options.speed_fit);
-    const auto times = d.speed_fit->knot_times(d.speed_fit->best_iteration);
-    d.fitted = JointTrajectory({times.begin(), times.end()}, result.knot_angles, ws.trajectory);
+    if (!d.speed_fit) d.speed_fit.emplace();
+    fit_speed_profile(problem.arm, angles, d.scaled.knot_times(), *problem.profile,
+                      options.speed_fit, ws.speed_fit, *d.speed_fit);
+    d.fitted.refit(d.speed_fit->knot_times(d.speed_fit->best_iteration), angles, ws.trajectory);
   } else {
+    d.speed_fit.reset();
     d.fitted = d.scaled;
   }
   d.fitted_peaks = peaks_of(d.fitted);
@@ -123,7 +132,7 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PaperWorksp
   d.limit_rescale =
       options.enforce_limits ? rescale_factor(d.fitted_peaks, problem, d.fitted) : 1.0;
   if (d.limit_rescale > 1.0) {
-    d.final = d.fitted.time_scaled(d.limit_rescale);
+    d.fitted.time_scaled(d.limit_rescale, d.final);
     d.final_peaks = peaks_of(d.final);
     // The rescaled knot intervals are differences of rescaled knot times: where
     // the fit made intervals tiny against the duration they lose digits, and the
@@ -133,7 +142,7 @@ void plan_paper(const Problem& problem, const PaperOptions& options, PaperWorksp
       const double again = rescale_factor(d.final_peaks, problem, d.final);
       if (again <= 1.0) break;
       d.limit_rescale *= again;
-      d.final = d.final.time_scaled(again * (1.0 + kRescaleMargin));
+      d.final.time_scaled(again * (1.0 + kRescaleMargin), d.final);
       d.limit_rescale *= 1.0 + kRescaleMargin;
       d.final_peaks = peaks_of(d.final);
     }
