@@ -11,6 +11,8 @@ namespace twolink::detail {
 void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
   const std::size_t n = knot_angles.size();
   inverse_dt_.resize(n);
+  squared_inverse_dt_.resize(n);
+  weighted_steps_.resize(n);
   back_factor_.resize(n);
   back_rhs_.resize(n);
   steps_.resize(n);
@@ -47,13 +49,28 @@ TWOLINK_HOT_PATH void RestSplineSolver::knot_velocities_from_intervals(
 // divisions is one packed instruction; they meet at row k.
 TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
   const std::size_t n = steps_.size();
-  velocities.assign(n, Vec2::Zero());
-  if (n < 3) return;  // no interior knot: at rest throughout
+  if (n < 3) {  // no interior knot: at rest throughout
+    velocities.assign(n, Vec2::Zero());
+    return;
+  }
+  velocities.resize(n);
   const std::size_t last = n - 1;
+  // Raw pointers: stores through them cannot move the vectors' own pointers, so
+  // the loops below keep them in registers.
   const double* g = inverse_dt_.data();
-  const auto rhs = [&](std::size_t i) {
-    return g[i - 1] * g[i - 1] * steps_[i - 1] + g[i] * g[i] * steps_[i];
-  };
+  double* gg = squared_inverse_dt_.data();
+  Vec2* w = weighted_steps_.data();
+  double* back_factor = back_factor_.data();
+  Vec2* back_rhs = back_rhs_.data();
+  Vec2* s = velocities.data();
+  // g_i^2 and g_i^2 D_i in a pass of their own, which vectorizes; then
+  // r_i = w_{i-1} + w_i (the factor 3 is in steps_).
+  const Vec2* steps = steps_.data();
+  for (std::size_t i = 0; i < last; ++i) {
+    gg[i] = g[i] * g[i];
+    w[i] = gg[i] * steps[i];
+  }
+  const auto rhs = [&](std::size_t i) { return w[i - 1] + w[i]; };
   // Rows 1 .. k-1 from the top, rows k+1 .. N-2 from the bottom (one more there
   // when the count is odd).
   const std::size_t rows = last - 1;
@@ -67,8 +84,8 @@ TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
   // Only ratios are stored, and they do not depend on the scale.
   const auto in_range = [](double x) { return x < 1e100 && x > 1e-100; };
   const auto bottom_row = [&](std::size_t i, double inverse) {
-    back_rhs_[i] = u * inverse;                         // y_i / e_i
-    back_factor_[i] = g[i - 1] * phi_before * inverse;  // g_{i-1} / e_i
+    back_rhs[i] = u * inverse;                         // y_i / e_i
+    back_factor[i] = g[i - 1] * phi_before * inverse;  // g_{i-1} / e_i
     if (!in_range(phi)) [[unlikely]] {
       phi_before *= inverse;
       phi = 1.0;
@@ -76,7 +93,7 @@ TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
     }
   };
   const auto bottom_step = [&](std::size_t i) {
-    const double next = 2.0 * (g[i - 1] + g[i]) * phi - g[i] * g[i] * phi_before;
+    const double next = 2.0 * (g[i - 1] + g[i]) * phi - gg[i] * phi_before;
     u = phi * rhs(i) - g[i] * u;
     phi_before = phi;
     phi = next;
@@ -84,14 +101,14 @@ TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
   for (std::size_t j = 1; j <= top; ++j) {
     const std::size_t i = j, ib = last - j;
     const double gp = g[i - 1];
-    const double next = 2.0 * (gp + g[i]) * theta - gp * gp * theta_before;
+    const double next = 2.0 * (gp + g[i]) * theta - gg[i - 1] * theta_before;
     z = theta * rhs(i) - gp * z;
     theta_before = theta;
     theta = next;
     bottom_step(ib);
     const Eigen::Array2d inverse = 1.0 / Eigen::Array2d(theta, phi);
-    back_rhs_[i] = z * inverse[0];                       // y_i / d_i
-    back_factor_[i] = g[i] * theta_before * inverse[0];  // g_i / d_i
+    back_rhs[i] = z * inverse[0];                       // y_i / d_i
+    back_factor[i] = g[i] * theta_before * inverse[0];  // g_i / d_i
     if (!in_range(theta)) [[unlikely]] {
       theta_before *= inverse[0];
       theta = 1.0;
@@ -108,27 +125,29 @@ TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
   double diagonal = 2.0 * (g[k - 1] + g[k]);
   Vec2 right = rhs(k);
   if (top > 0) {
-    diagonal -= g[k - 1] * back_factor_[k - 1];
-    right -= g[k - 1] * back_rhs_[k - 1];
+    diagonal -= g[k - 1] * back_factor[k - 1];
+    right -= g[k - 1] * back_rhs[k - 1];
   }
   if (bottom > 0) {
-    diagonal -= g[k] * back_factor_[k + 1];
-    right -= g[k] * back_rhs_[k + 1];
+    diagonal -= g[k] * back_factor[k + 1];
+    right -= g[k] * back_rhs[k + 1];
   }
-  velocities[k] = right / diagonal;
+  s[0] = Vec2::Zero();
+  s[last] = Vec2::Zero();
+  s[k] = right / diagonal;
   // Back substitution outwards from row k, both directions at once.
-  Vec2 up = velocities[k], down = velocities[k];
+  Vec2 up = s[k], down = s[k];
   const std::size_t odd = bottom - top;  // 0 or 1
   if (odd == 1) {
-    down = back_rhs_[k + 1] - back_factor_[k + 1] * down;
-    velocities[k + 1] = down;
+    down = back_rhs[k + 1] - back_factor[k + 1] * down;
+    s[k + 1] = down;
   }
   for (std::size_t j = 1; j <= top; ++j) {
     const std::size_t i = k - j, ib = k + odd + j;
-    up = back_rhs_[i] - back_factor_[i] * up;
-    down = back_rhs_[ib] - back_factor_[ib] * down;
-    velocities[i] = up;
-    velocities[ib] = down;
+    up = back_rhs[i] - back_factor[i] * up;
+    down = back_rhs[ib] - back_factor[ib] * down;
+    s[i] = up;
+    s[ib] = down;
   }
 }
 
