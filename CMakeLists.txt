@@ -173,6 +173,9 @@ endif()
 if(TWOLINK_MULTIVERSION)
   target_compile_definitions(twolink PRIVATE TWOLINK_MULTIVERSION)
 endif()
+# The speed fit takes square roots of non-negative numbers only: without errno to
+# set, the compiler takes them four at a time (the same values, correctly rounded).
+set_source_files_properties(src/speed_fit.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 # After TWOLINK_WITH_IPOPT: version.hpp says whether the fallback is built in.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/twolink/version.hpp @ONLY)
 

@@ -11,8 +11,6 @@ namespace twolink::detail {
 void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
   const std::size_t n = knot_angles.size();
   inverse_dt_.resize(n);
-  squared_inverse_dt_.resize(n);
-  weighted_steps_.resize(n);
   back_factor_.resize(n);
   back_rhs_.resize(n);
   steps_.resize(n);
@@ -58,19 +56,13 @@ TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
   // Raw pointers: stores through them cannot move the vectors' own pointers, so
   // the loops below keep them in registers.
   const double* g = inverse_dt_.data();
-  double* gg = squared_inverse_dt_.data();
-  Vec2* w = weighted_steps_.data();
   double* back_factor = back_factor_.data();
   Vec2* back_rhs = back_rhs_.data();
   Vec2* s = velocities.data();
-  // g_i^2 and g_i^2 D_i in a pass of their own, which vectorizes; then
-  // r_i = w_{i-1} + w_i (the factor 3 is in steps_).
   const Vec2* steps = steps_.data();
-  for (std::size_t i = 0; i < last; ++i) {
-    gg[i] = g[i] * g[i];
-    w[i] = gg[i] * steps[i];
-  }
-  const auto rhs = [&](std::size_t i) { return w[i - 1] + w[i]; };
+  const auto rhs = [&](std::size_t i) {
+    return g[i - 1] * g[i - 1] * steps[i - 1] + g[i] * g[i] * steps[i];
+  };
   // Rows 1 .. k-1 from the top, rows k+1 .. N-2 from the bottom (one more there
   // when the count is odd).
   const std::size_t rows = last - 1;
@@ -93,7 +85,7 @@ TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
     }
   };
   const auto bottom_step = [&](std::size_t i) {
-    const double next = 2.0 * (g[i - 1] + g[i]) * phi - gg[i] * phi_before;
+    const double next = 2.0 * (g[i - 1] + g[i]) * phi - g[i] * g[i] * phi_before;
     u = phi * rhs(i) - g[i] * u;
     phi_before = phi;
     phi = next;
@@ -101,7 +93,7 @@ TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
   for (std::size_t j = 1; j <= top; ++j) {
     const std::size_t i = j, ib = last - j;
     const double gp = g[i - 1];
-    const double next = 2.0 * (gp + g[i]) * theta - gg[i - 1] * theta_before;
+    const double next = 2.0 * (gp + g[i]) * theta - gp * gp * theta_before;
     z = theta * rhs(i) - gp * z;
     theta_before = theta;
     theta = next;

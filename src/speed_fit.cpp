@@ -96,11 +96,10 @@ class KnotSpeedEvaluator {
       const double across = link1_frame_[i][0] * elbow_rate;
       const double along = l1_ * velocities_[i][0] + link1_frame_[i][1] * elbow_rate;
       const double squared = across * across + along * along;
-      speed[i] = squared < kZeroSpeed * kZeroSpeed ? 0.0 : squared;  // v < kZeroSpeed: 0
+      // v < kZeroSpeed: 0. This file is compiled without errno for the square
+      // root (CMakeLists.txt), so the loop vectorizes, four wide in the AVX2 clone.
+      speed[i] = std::sqrt(squared < kZeroSpeed * kZeroSpeed ? 0.0 : squared);
     }
-    // Square roots several at a time (Eigen's packet sqrt).
-    auto v = Eigen::Map<Eigen::ArrayXd>(speed.data(), static_cast<Eigen::Index>(n));
-    v = v.sqrt();
   }
 
   detail::RestSplineSolver solver_;
