@@ -11,6 +11,7 @@ namespace twolink::detail {
 void RestSplineSolver::reset(const std::vector<Vec2>& knot_angles) {
   const std::size_t n = knot_angles.size();
   inverse_dt_.resize(n);
+  pivot_.resize(n);
   back_factor_.resize(n);
   back_rhs_.resize(n);
   steps_.resize(n);
@@ -39,12 +40,11 @@ TWOLINK_HOT_PATH void RestSplineSolver::knot_velocities_from_intervals(
 //
 // Eliminated from the top, Thomas' pivots are ratios of continuants,
 // d_i = theta_i / theta_{i-1} with theta_i = b_i theta_{i-1} - g_{i-1}^2 theta_{i-2},
-// so the chain from row to row only multiplies and adds: the division per row,
-// 1 / theta_i, is off the chain. z_i = theta_{i-1} y_i carries the eliminated
+// so the chain from row to row only multiplies and adds: the divisions,
+// 1 / theta_i, come after the chain. z_i = theta_{i-1} y_i carries the eliminated
 // right-hand side y_i the same way. The rows are eliminated from both ends at
 // once (a twisted factorization; from the bottom the continuants are phi_i, the
-// pivots e_i = phi_i / phi_{i+1}) so that the two chains overlap and each pair of
-// divisions is one packed instruction; they meet at row k.
+// pivots e_i = phi_i / phi_{i+1}) so that the two chains overlap; they meet at row k.
 TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
   const std::size_t n = steps_.size();
   if (n < 3) {  // no interior knot: at rest throughout
@@ -75,20 +75,27 @@ TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
   // theta and phi change by a factor of about b_i per row: keep them in range.
   // Only ratios are stored, and they do not depend on the scale.
   const auto in_range = [](double x) { return x < 1e100 && x > 1e-100; };
-  const auto bottom_row = [&](std::size_t i, double inverse) {
-    back_rhs[i] = u * inverse;                         // y_i / e_i
-    back_factor[i] = g[i - 1] * phi_before * inverse;  // g_{i-1} / e_i
-    if (!in_range(phi)) [[unlikely]] {
-      phi_before *= inverse;
-      phi = 1.0;
-      u *= inverse;
-    }
+  // Each row keeps its continuant, z (or u) and g theta_{i-1} (or g phi_{i+1});
+  // the divisions by the continuants wait for a pass of their own after the
+  // chains, where they go four at a time and delay no chain.
+  double* pivot = pivot_.data();
+  const auto keep = [&](std::size_t i, double continuant, double numerator, const Vec2& carried) {
+    pivot[i] = continuant;
+    back_factor[i] = numerator;
+    back_rhs[i] = carried;
   };
   const auto bottom_step = [&](std::size_t i) {
     const double next = 2.0 * (g[i - 1] + g[i]) * phi - g[i] * g[i] * phi_before;
     u = phi * rhs(i) - g[i] * u;
     phi_before = phi;
     phi = next;
+    keep(i, phi, g[i - 1] * phi_before, u);
+    if (!in_range(phi)) [[unlikely]] {
+      const double inverse = 1.0 / phi;
+      phi_before *= inverse;
+      phi = 1.0;
+      u *= inverse;
+    }
   };
   for (std::size_t j = 1; j <= top; ++j) {
     const std::size_t i = j, ib = last - j;
@@ -97,20 +104,24 @@ TWOLINK_HOT_PATH void RestSplineSolver::solve(std::vector<Vec2>& velocities) {
     z = theta * rhs(i) - gp * z;
     theta_before = theta;
     theta = next;
-    bottom_step(ib);
-    const Eigen::Array2d inverse = 1.0 / Eigen::Array2d(theta, phi);
-    back_rhs[i] = z * inverse[0];                       // y_i / d_i
-    back_factor[i] = g[i] * theta_before * inverse[0];  // g_i / d_i
+    keep(i, theta, g[i] * theta_before, z);
     if (!in_range(theta)) [[unlikely]] {
-      theta_before *= inverse[0];
+      const double inverse = 1.0 / theta;
+      theta_before *= inverse;
       theta = 1.0;
-      z *= inverse[0];
+      z *= inverse;
     }
-    bottom_row(ib, inverse[1]);
+    bottom_step(ib);
   }
-  if (bottom > top) {
-    bottom_step(k + 1);
-    bottom_row(k + 1, 1.0 / phi);
+  if (bottom > top) bottom_step(k + 1);
+  // back_rhs_i = y_i / d_i = z_i / theta_i, back_factor_i = g_i / d_i (from the
+  // bottom: u_i / phi_i, g_{i-1} / e_i). Row k's entries are not used; they are
+  // set so that the pass divides by no stale or zero value.
+  keep(k, 1.0, 0.0, Vec2::Zero());
+  for (std::size_t i = 1; i < last; ++i) pivot[i] = 1.0 / pivot[i];
+  for (std::size_t i = 1; i < last; ++i) {
+    back_rhs[i] *= pivot[i];
+    back_factor[i] *= pivot[i];
   }
   // Row k, its neighbours substituted: s_{k-1} = a_{k-1} - c_{k-1} s_k, and the
   // same from below.

@@ -31,6 +31,7 @@ class RestSplineSolver {
 
   std::vector<Vec2> steps_;         // 3 (phi_{i+1} - phi_i)
   std::vector<double> inverse_dt_;  // 1 / (t_{i+1} - t_i)
+  std::vector<double> pivot_;       // each row's continuant theta_i or phi_i, then its inverse
   // Back substitution, outwards from the row where the two eliminations meet:
   // s_i = back_rhs_i - back_factor_i s_j, j the neighbour of i nearer that row.
   std::vector<double> back_factor_;
