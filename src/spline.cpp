@@ -315,4 +315,22 @@ double CubicSpline::max_abs_derivative(int order) const {
   return peak;
 }
 
+std::array<double, 2> CubicSpline::max_abs_derivatives() const {
+  // The loop of max_abs_derivative(1), which has phi'' at the piece ends anyway.
+  double peak1 = 0.0, peak2 = 0.0;
+  for (std::size_t i = 0; i < c_.size(); ++i) {
+    const auto& c = c_[i];
+    const double h = x_[i + 1] - x_[i];
+    const double dd0 = 2.0 * c[1], dd1 = 6.0 * c[0] * h + 2.0 * c[1];  // phi'' at the ends
+    peak2 = std::max({peak2, std::abs(dd0), std::abs(dd1)});
+    const double d1 = (3.0 * c[0] * h + 2.0 * c[1]) * h + c[2];
+    peak1 = std::max({peak1, std::abs(c[2]), std::abs(d1)});
+    if (dd0 * dd1 < 0.0) {
+      const double u = -c[1] / (3.0 * c[0]);
+      peak1 = std::max(peak1, std::abs((3.0 * c[0] * u + 2.0 * c[1]) * u + c[2]));
+    }
+  }
+  return {peak1, peak2};
+}
+
 }  // namespace twolink

@@ -90,6 +90,12 @@ Vec2 JointTrajectory::max_abs_acceleration() const {
   return {splines_[0].max_abs_derivative(2), splines_[1].max_abs_derivative(2)};
 }
 
+std::array<Vec2, 2> JointTrajectory::max_abs_rates() const {
+  const auto first = splines_[0].max_abs_derivatives();
+  const auto second = splines_[1].max_abs_derivatives();
+  return {Vec2(first[0], second[0]), Vec2(first[1], second[1])};
+}
+
 std::vector<double> uniform_knot_times(std::size_t knot_count, double tf) {
   std::vector<double> t;
   uniform_knot_times(knot_count, tf, t);

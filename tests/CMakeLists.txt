@@ -23,6 +23,8 @@ twolink_add_test(test_scaling)
 twolink_add_test(test_speed_fit)
 twolink_add_test(test_paper_example)
 target_link_libraries(test_paper_example PRIVATE twolink_io)
+twolink_add_test(test_paper_reuse)
+target_link_libraries(test_paper_reuse PRIVATE twolink_io)
 twolink_add_test(test_properties)
 
 twolink_add_test(test_lp)

@@ -77,6 +77,8 @@ class CubicSpline {
   std::vector<PieceExtrema> derivative_extrema(int order) const;
   /// max over the whole spline of |derivative of order 1 or 2|.
   double max_abs_derivative(int order) const;
+  /// {max_abs_derivative(1), max_abs_derivative(2)} in one pass over the pieces.
+  std::array<double, 2> max_abs_derivatives() const;
 
   /// The spline of y(x / factor), factor > 0: the same as refitting on the knots
   /// factor x_i when the end conditions are zero slopes or curvatures or

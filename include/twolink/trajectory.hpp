@@ -65,6 +65,8 @@ class JointTrajectory {
   /// max over the continuous trajectory of |phi_j'| and |phi_j''|, per joint.
   Vec2 max_abs_velocity() const;
   Vec2 max_abs_acceleration() const;
+  /// {max_abs_velocity(), max_abs_acceleration()} in one pass over each spline.
+  std::array<Vec2, 2> max_abs_rates() const;
 
  private:
   std::array<CubicSpline, 2> splines_;  // both over the same knot times

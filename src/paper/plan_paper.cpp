@@ -17,7 +17,8 @@ namespace detail {
 namespace {
 
 TrajectoryPeaks peaks_of(const JointTrajectory& trajectory) {
-  return {trajectory.duration(), trajectory.max_abs_velocity(), trajectory.max_abs_acceleration()};
+  const auto [velocity, acceleration] = trajectory.max_abs_rates();
+  return {trajectory.duration(), velocity, acceleration};
 }
 
 // The initial duration when tf is "auto": any positive value gives the same
