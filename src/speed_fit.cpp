@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <span>
 #include <string>
 #include <utility>
@@ -56,6 +57,13 @@ namespace {
 // frame of link 1 it is (-l2 sin phi2 (phi1' + phi2'), l1 phi1' + l2 cos phi2
 // (phi1' + phi2')): the knot angles never change, so these coefficients are
 // computed once, with one sine and cosine a knot.
+// Bit for bit, so that a kept result is exactly the one a new solve would give
+// (-0 and +0 compare equal).
+bool same_bits(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec2)) == 0);
+}
+
 class KnotSpeedEvaluator {
  public:
   KnotSpeedEvaluator() = default;
@@ -66,7 +74,7 @@ class KnotSpeedEvaluator {
   /// For `arm` and `knot_angles`; nothing is recomputed when they are the ones
   /// of the last call (a Planner fitting the same path again).
   void reset(const ArmParams& arm, const std::vector<Vec2>& knot_angles) {
-    if (arm.l1 == l1_ && arm.l2 == l2_ && knot_angles == angles_) return;
+    if (arm.l1 == l1_ && arm.l2 == l2_ && same_bits(knot_angles, angles_)) return;
     solver_.reset(knot_angles);
     l1_ = arm.l1;
     l2_ = arm.l2;

@@ -25,6 +25,8 @@ twolink_add_test(test_paper_example)
 target_link_libraries(test_paper_example PRIVATE twolink_io)
 twolink_add_test(test_paper_reuse)
 target_link_libraries(test_paper_reuse PRIVATE twolink_io)
+# The knot-angle cache is internal (src/paper/knot_angles.hpp).
+target_include_directories(test_paper_reuse PRIVATE ${PROJECT_SOURCE_DIR}/src)
 twolink_add_test(test_properties)
 
 twolink_add_test(test_lp)

@@ -8,6 +8,7 @@
 #include <twolink/twolink.hpp>
 
 #include <gtest/gtest.h>
+#include "paper/knot_angles.hpp"
 #include "support/input_error.hpp"
 
 #include <cmath>
@@ -85,6 +86,20 @@ TEST(PaperReuse, APlannerReplanningChangedInputsMatchesAFreshOne) {
       EXPECT_FALSE(result.details_as<PaperDetails>()->speed_fit);
     }
   }
+}
+
+TEST(PaperReuse, KnotsThatDifferOnlyInTheSignOfAZeroAreSolvedAgain) {
+  // A first knot on the negative y axis: atan2(+0, y) = pi, atan2(-0, y) = -pi.
+  Problem problem;
+  problem.arm = paper_arm();
+  problem.knots = {{-1.5, 0.0}, {-1.4, 0.3}, {-1.2, 0.5}};
+  Problem mirrored = problem;
+  mirrored.knots[0][1] = -0.0;
+  const auto fresh = inverse_kinematics(mirrored.arm, mirrored.knots, mirrored.elbow);
+  ASSERT_NE(fresh, inverse_kinematics(problem.arm, problem.knots, problem.elbow));
+  detail::KnotAngleCache cache;
+  cache.of(problem);
+  EXPECT_EQ(cache.of(mirrored), fresh);
 }
 
 // Two sets of knot angles with the same count: a workspace kept from the first

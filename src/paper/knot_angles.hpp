@@ -6,6 +6,7 @@
 #include <twolink/arm.hpp>
 #include <twolink/problem.hpp>
 
+#include <cstring>
 #include <vector>
 
 namespace twolink::detail {
@@ -18,7 +19,7 @@ class KnotAngleCache {
   const std::vector<Vec2>& of(const Problem& problem) {
     const ArmParams& arm = problem.arm;
     if (valid_ && arm.l1 == l1_ && arm.l2 == l2_ && problem.elbow == elbow_ &&
-        problem.knots == knots_)
+        same_bits(problem.knots, knots_))
       return angles_;
     // Invalid first: a throw leaves no stale entry behind.
     valid_ = false;
@@ -29,6 +30,13 @@ class KnotAngleCache {
     elbow_ = problem.elbow;
     valid_ = true;
     return angles_;
+  }
+
+  /// Bit for bit: -0 and +0 compare equal but give shoulder angles 2 pi apart
+  /// (atan2 of a knot on the negative y axis).
+  static bool same_bits(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec2)) == 0);
   }
 
  private:
