@@ -207,11 +207,17 @@ void CubicSpline::build_coefficients() {
 }
 
 CubicSpline CubicSpline::scaled_in_x(double factor) const {
+  CubicSpline out;
+  scaled_in_x(factor, out);
+  return out;
+}
+
+void CubicSpline::scaled_in_x(double factor, CubicSpline& out) const {
   detail::require_positive("spline scale factor", factor);
   // y(x / factor): the knots move to factor x_i, the k-th derivative scales by
   // factor^-k. Exactly the spline a refit on the scaled knots gives (the end
-  // conditions scale the same way), without solving again.
-  CubicSpline out;
+  // conditions scale the same way), without solving again. Element by element,
+  // so that `out` may be this spline.
   out.x_.resize(x_.size());
   for (std::size_t i = 0; i < x_.size(); ++i) out.x_[i] = factor * x_[i];
   out.y_ = y_;
@@ -221,7 +227,6 @@ CubicSpline CubicSpline::scaled_in_x(double factor) const {
   out.c_.resize(c_.size());
   for (std::size_t i = 0; i < c_.size(); ++i)
     out.c_[i] = {c_[i][0] * f3, c_[i][1] * f2, c_[i][2] * f1, c_[i][3]};
-  return out;
 }
 
 std::size_t CubicSpline::piece_of(double x) const {
@@ -308,6 +313,24 @@ double CubicSpline::max_abs_derivative(int order) const {
     }
   }
   return peak;
+}
+
+std::array<double, 2> CubicSpline::max_abs_derivatives() const {
+  // The loop of max_abs_derivative(1), which has phi'' at the piece ends anyway.
+  double peak1 = 0.0, peak2 = 0.0;
+  for (std::size_t i = 0; i < c_.size(); ++i) {
+    const auto& c = c_[i];
+    const double h = x_[i + 1] - x_[i];
+    const double dd0 = 2.0 * c[1], dd1 = 6.0 * c[0] * h + 2.0 * c[1];  // phi'' at the ends
+    peak2 = std::max({peak2, std::abs(dd0), std::abs(dd1)});
+    const double d1 = (3.0 * c[0] * h + 2.0 * c[1]) * h + c[2];
+    peak1 = std::max({peak1, std::abs(c[2]), std::abs(d1)});
+    if (dd0 * dd1 < 0.0) {
+      const double u = -c[1] / (3.0 * c[0]);
+      peak1 = std::max(peak1, std::abs((3.0 * c[0] * u + 2.0 * c[1]) * u + c[2]));
+    }
+  }
+  return {peak1, peak2};
 }
 
 }  // namespace twolink

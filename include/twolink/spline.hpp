@@ -77,11 +77,15 @@ class CubicSpline {
   std::vector<PieceExtrema> derivative_extrema(int order) const;
   /// max over the whole spline of |derivative of order 1 or 2|.
   double max_abs_derivative(int order) const;
+  /// {max_abs_derivative(1), max_abs_derivative(2)} in one pass over the pieces.
+  std::array<double, 2> max_abs_derivatives() const;
 
   /// The spline of y(x / factor), factor > 0: the same as refitting on the knots
   /// factor x_i when the end conditions are zero slopes or curvatures or
   /// not-a-knot (time scaling of a trajectory).
   CubicSpline scaled_in_x(double factor) const;
+  /// The same into `out` (which may be this spline), its storage reused.
+  void scaled_in_x(double factor, CubicSpline& out) const;
 
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
@@ -93,6 +97,7 @@ class CubicSpline {
   std::size_t piece_of(double x) const;
 
  private:
+  friend class JointTrajectory;  // refits both joints' splines in place
   PieceExtrema piece_derivative_extrema(std::size_t i, int order) const;
   void build_coefficients();  // c_ from x_, y_, slopes_
 
