@@ -68,6 +68,23 @@ void expect_limits_hold(const Result& r) {
   EXPECT_TRUE(r.checks.all_hold()) << r.status.message;
 }
 
+// The joined plan's velocity and acceleration maxima (the parts' own): never
+// below the dense sampling, and the largest of every part (within the sampling's
+// reach of a peak between samples).
+void expect_maxima_bound_the_samples(const Result& r) {
+  Vec2 velocity = Vec2::Zero(), acceleration = Vec2::Zero();
+  for (const Sample& s : sample(r, kDenseRate)) {
+    velocity = velocity.cwiseMax(s.dphi.cwiseAbs());
+    acceleration = acceleration.cwiseMax(s.ddphi.cwiseAbs());
+  }
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_GE(r.maxima.velocity[j], velocity[j]) << "joint " << j;
+    EXPECT_LE(r.maxima.velocity[j], velocity[j] * (1.0 + 1e-3)) << "joint " << j;
+    EXPECT_GE(r.maxima.acceleration[j], acceleration[j]) << "joint " << j;
+    EXPECT_LE(r.maxima.acceleration[j], acceleration[j] * (1.0 + 1e-2)) << "joint " << j;
+  }
+}
+
 class StopCorners : public ::testing::TestWithParam<const char*> {};
 
 // The rectangle from four lines: with stop corners (the default) the tip rests
@@ -96,6 +113,7 @@ TEST_P(StopCorners, RectangleRestsAtEveryCornerAndStaysOnIt) {
   ASSERT_TRUE(r.max_path_deviation);
   EXPECT_LE(*r.max_path_deviation, kTolerance);
   expect_limits_hold(r);
+  expect_maxima_bound_the_samples(r);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothMethods, StopCorners, ::testing::Values("optimal", "paper"));
@@ -196,6 +214,7 @@ TEST(Program, ThreeMovesWithDwellsPayloadsAndOneContinuousTrajectory) {
     }
   }
   expect_limits_hold(r);
+  expect_maxima_bound_the_samples(r);
 }
 
 TEST(Program, WritesTheMoveColumnAndTheMoveRecords) {

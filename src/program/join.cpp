@@ -2,6 +2,7 @@
 
 #include "cell/clearance_check.hpp"
 #include "check.hpp"
+#include "limit_checks.hpp"
 #include "position_limits.hpp"
 
 #include <algorithm>
@@ -108,7 +109,16 @@ std::optional<KnotSpeedError> joined_speed_error(const std::vector<JoinPart>& pa
 // The maxima and checks of the whole; with speed caps that differ between the
 // parts, each part's own check of its cap, the largest ratio reported.
 void finish_joined(const std::vector<JoinPart>& parts, double tolerance, Result& out) {
-  finish_plan(out, tolerance);
+  // The joined motion is the parts' motions one after the other (their angles
+  // shifted by whole turns) and rests: its velocity and acceleration maxima are
+  // the parts' own, which bound their continuous motions already.
+  out.maxima.velocity = Vec2::Zero();
+  out.maxima.acceleration = Vec2::Zero();
+  for (const JoinPart& part : parts) {
+    out.maxima.velocity = out.maxima.velocity.cwiseMax(part.result.maxima.velocity);
+    out.maxima.acceleration = out.maxima.acceleration.cwiseMax(part.result.maxima.acceleration);
+  }
+  finish_limit_checks(out, tolerance);
   if (out.problem.speed_limit) return;
   std::optional<double> ratio;
   std::string exceeded;
