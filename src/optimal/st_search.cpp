@@ -43,9 +43,10 @@ constexpr double kShortestWait = 1e-9;  // [s]
 // bounds the work on inputs with many obstacles and windows.
 constexpr int kMostLegChecks = 20000;
 // The search ends when no law left can arrive this much earlier than the best
-// found. Its lower bounds let a law pass behind an obstacle at the free law's
-// speed, which no law of stops and waits does: they stay a few milliseconds
-// below the best law of this family, and a tighter end explores every leg.
+// found. Its lower bounds let a law pass a point once the obstacles there are
+// one margin away, at the free law's speed, where an accepted law keeps twice
+// the margin at its samples and what certifies it between them: the bounds stay
+// a few milliseconds below the best law, and a tighter end times every leg.
 constexpr double kGoodEnough = 5e-3;  // [s]
 // Samples searched after a hit for the time its point is within the margin.
 constexpr int kConflictProbes = 50;
