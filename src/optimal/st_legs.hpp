@@ -7,6 +7,7 @@
 #include "optimal/st_speed.hpp"
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -70,6 +71,16 @@ class LegBuilder {
   const OptimalWorkspace& ws_;
   std::vector<std::optional<Braking>> braking_;
 };
+
+/// The leg (from rest) leaving at `depart` and slowed down (passing_behind) to
+/// pass behind the first obstacle it meets: the delay at the grid point before
+/// the hit scanned from when that point is clear again, doubling, then bisected.
+/// nullopt when no such law keeps the clearance and arrives before `beat`. Each
+/// check counts in `checks` (none past `most_checks`) and its hit goes to `on_hit`.
+std::optional<Leg> pass_behind_slowed(LegBuilder& legs, const Leg& leg,
+                                      const StageConstraints& stages, double depart, double beat,
+                                      const MovingClearance& c, int& checks, int most_checks,
+                                      const std::function<void(const StHit&)>& on_hit);
 
 /// The first time at which a leg departing at `depart` comes too close, or
 /// nullopt when it keeps the clearance over its whole duration.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace twolink::detail {
 
@@ -12,6 +13,10 @@ namespace {
 
 // Bisection steps of the cap: x is found to 2^-60 of its range.
 constexpr int kCapSteps = 60;
+// Delays (doubling) tried for a leg that slows down to pass behind an obstacle.
+constexpr int kMostPassings = 12;
+// A passing law's delay is found to this.
+constexpr double kDelayResolution = 1e-4;  // [s]
 // A stage's rows hold to this, relative to the size of their terms (the greedy
 // pass meets its bounds to round-off).
 constexpr double kRowSlack = 1e-9;
@@ -84,6 +89,53 @@ std::optional<Leg> LegBuilder::passing_behind(const Leg& law, std::size_t h, dou
   }
   for (double x : out.x) out.top_speed = std::max(out.top_speed, std::sqrt(x));
   return out;
+}
+
+std::optional<Leg> pass_behind_slowed(LegBuilder& legs, const Leg& leg,
+                                      const StageConstraints& stages, double depart, double beat,
+                                      const MovingClearance& c, int& checks, int most_checks,
+                                      const std::function<void(const StHit&)>& on_hit) {
+  ++checks;
+  const auto hit = check_leg(leg, stages, depart, c);
+  if (!hit) return std::nullopt;
+  on_hit(*hit);
+  std::size_t h = leg.first;
+  while (h + 1 <= leg.last && stages.grid(h + 1).s <= hit->s) ++h;
+  if (h <= leg.first) return std::nullopt;
+  const double base = leg.t[h - leg.first];
+  // The law passing grid point h `delay` later than the leg, and whether it is clear.
+  const auto clear_law = [&](double delay) -> std::pair<std::optional<Leg>, bool> {
+    auto law = legs.passing_behind(leg, h, base + delay);
+    if (!law || depart + law->duration() >= beat) return {std::nullopt, false};
+    ++checks;
+    const auto again = check_leg(*law, stages, depart, c);
+    if (again) on_hit(*again);
+    return {std::move(law), !again};
+  };
+  double too_close = 0.0;
+  double delay = std::max(blocked_until(hit->s, hit->t, c) - hit->t, kDelayResolution);
+  std::optional<Leg> best;
+  for (int k = 0; k < kMostPassings && checks <= most_checks; ++k, delay *= 2.0) {
+    auto [law, clear] = clear_law(delay);
+    if (!law) return std::nullopt;  // slower than waiting, or it cannot cruise
+    if (clear) {
+      best = std::move(law);
+      break;
+    }
+    too_close = delay;
+  }
+  if (!best) return std::nullopt;
+  while (delay - too_close > kDelayResolution && checks <= most_checks) {
+    const double mid = 0.5 * (too_close + delay);
+    auto [law, clear] = clear_law(mid);
+    if (law && clear) {
+      best = std::move(law);
+      delay = mid;
+    } else {
+      too_close = mid;
+    }
+  }
+  return best;
 }
 
 }  // namespace twolink::detail

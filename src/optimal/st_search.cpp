@@ -35,8 +35,6 @@ constexpr double kDepartureStep = 1e-4;  // [s]
 // (a clear window of departures shorter than this between two departures too
 // close may be missed).
 constexpr double kDepartureScan = 5e-3;  // [s]
-// Delays (doubling) tried for a leg that slows down to pass behind an obstacle.
-constexpr int kMostPassings = 12;
 // Rests shorter than this are none.
 constexpr double kShortestWait = 1e-9;  // [s]
 // Legs timed before the search settles for the best law it has found: it
@@ -259,48 +257,11 @@ std::optional<double> Search::earliest_departure(const Leg& l, double lo, double
 }
 
 int Search::pass_behind(const Leg& l, double depart, double beat) {
-  ++checks_;
-  const auto hit = check_leg(l, stages_, depart, c_);
-  if (!hit) return -1;
-  add_conflict(*hit);
-  // The grid point before the hit is passed `delay` later than the leg passes it:
-  // scanned from when that point is clear again, doubling, then bisected.
-  std::size_t h = l.first;
-  while (h + 1 <= l.last && stages_.grid(h + 1).s <= hit->s) ++h;
-  if (h <= l.first) return -1;
-  const double base = l.t[h - l.first];
-  const auto clear_law = [&](double delay) -> std::pair<std::optional<Leg>, bool> {
-    auto law = legs_.passing_behind(l, h, base + delay);
-    if (!law || depart + law->duration() >= beat) return {std::nullopt, false};
-    ++checks_;
-    const auto again = check_leg(*law, stages_, depart, c_);
-    if (again) add_conflict(*again);
-    return {std::move(law), !again};
-  };
-  double too_close = 0.0;
-  double delay = std::max(blocked_until(hit->s, hit->t, c_) - hit->t, kDepartureStep);
-  std::optional<Leg> best;
-  for (int k = 0; k < kMostPassings && checks_ <= kMostLegChecks; ++k, delay *= 2.0) {
-    auto [law, clear] = clear_law(delay);
-    if (!law) return -1;  // slower than waiting, or it cannot cruise
-    if (clear) {
-      best = std::move(law);
-      break;
-    }
-    too_close = delay;
-  }
-  if (!best) return -1;
-  while (delay - too_close > kDepartureStep && checks_ <= kMostLegChecks) {
-    const double mid = 0.5 * (too_close + delay);
-    auto [law, clear] = clear_law(mid);
-    if (law && clear) {
-      best = std::move(law);
-      delay = mid;
-    } else {
-      too_close = mid;
-    }
-  }
-  passing_.push_back(std::move(*best));
+  const auto on_hit = [this](const StHit& hit) { add_conflict(hit); };
+  auto law =
+      pass_behind_slowed(legs_, l, stages_, depart, beat, c_, checks_, kMostLegChecks, on_hit);
+  if (!law) return -1;
+  passing_.push_back(std::move(*law));
   return static_cast<int>(passing_.size() - 1);
 }
 
