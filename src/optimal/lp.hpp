@@ -47,40 +47,30 @@ inline double reciprocal(double a) {
   return std::isfinite(inv) ? inv : std::copysign(std::numeric_limits<double>::max(), a);
 }
 
-// The x in [0, x_cap] for which some u satisfies the first `count` rows: exact,
-// by eliminating u (Fourier-Motzkin). Each row with a != 0 confines u to
-// [pl + q x, pu + q x]; a u exists iff every lower line lies below every upper
-// line: one linear inequality in x per pair of rows. {inf, -inf} when a pure
-// row with b = 0 or a pair of parallel rows admits nothing.
-inline Interval project(const Rows& rows, int count, double x_cap, double d) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  double lo = 0.0, hi = x_cap;
-  std::array<double, kMaxRows> pl, pu, q;  // only the first `lines` are read
-  std::size_t lines = 0;
-  for (int r = 0; r < count; ++r) {
-    const Row& row = rows[static_cast<std::size_t>(r)];
-    if (pure(row, d)) {  // lo <= b x <= hi
-      if (row.b > 0.0) {
-        hi = std::min(hi, row.hi / row.b);
-        lo = std::max(lo, row.lo / row.b);
-      } else if (row.b < 0.0) {
-        hi = std::min(hi, row.lo / row.b);
-        lo = std::max(lo, row.hi / row.b);
-      } else if (row.lo > 0.0 || row.hi < 0.0) {
-        return {kInf, -kInf};
-      }
-      continue;
-    }
-    // One division a row, independent of the next stage's set (the target row's
-    // bounds), so that it stays off the chain from one stage to the next.
-    const double inv = reciprocal(row.a);
-    q[lines] = -row.b * inv;
-    pl[lines] = (row.a > 0.0 ? row.lo : row.hi) * inv;
-    pu[lines] = (row.a > 0.0 ? row.hi : row.lo) * inv;
-    ++lines;
+// A pure row, lo <= b x <= hi, narrows [x_lo, x_hi]; false when it admits no x
+// at all (b = 0 and 0 outside [lo, hi]).
+[[gnu::always_inline]] inline bool narrow_by_pure_row(const Row& row, double& x_lo, double& x_hi) {
+  if (row.b > 0.0) {
+    x_hi = std::min(x_hi, row.hi / row.b);
+    x_lo = std::max(x_lo, row.lo / row.b);
+  } else if (row.b < 0.0) {
+    x_hi = std::min(x_hi, row.lo / row.b);
+    x_lo = std::max(x_lo, row.hi / row.b);
+  } else if (row.lo > 0.0 || row.hi < 0.0) {
+    return false;
   }
+  return true;
+}
+
+// The x in [lo, hi] for which some u lies in [pl_k + q_k x, pu_k + q_k x] for
+// every line k: every lower line below every upper line, one linear inequality
+// in x per pair of lines. {inf, -inf} when a pair of parallel lines admits nothing.
+[[gnu::always_inline]] inline Interval pairwise_interval(const double* q, const double* pl,
+                                                         const double* pu, std::size_t lines,
+                                                         double lo, double hi) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   // The tightest bounds kept as fractions num / den (den > 0), divided once at
-  // the end: this loop is the planner's hot spot. Each pair of rows r < k gives
+  // the end: this loop is the planner's hot spot. Each pair of lines r < k gives
   // two conditions with one slope s = q_r - q_k: pl_r + q_r x <= pu_k + q_k x
   // (s x <= pu_k - pl_r) and pl_k + q_k x <= pu_r + q_r x (-s x <= pu_r - pl_k).
   double hi_num = hi, hi_den = 1.0, lo_num = lo, lo_den = 1.0;
@@ -115,6 +105,33 @@ inline Interval project(const Rows& rows, int count, double x_cap, double d) {
   lo = lo_num / lo_den;
   if (lo > hi && lo - hi <= kSetSlack * std::max(1.0, std::abs(hi))) lo = hi;
   return {lo, hi};
+}
+
+// The x in [0, x_cap] for which some u satisfies the first `count` rows: exact,
+// by eliminating u (Fourier-Motzkin). Each row with a != 0 confines u to
+// [pl + q x, pu + q x]; a u exists iff every lower line lies below every upper
+// line (pairwise_interval). {inf, -inf} when a pure row with b = 0 or a pair of
+// parallel rows admits nothing.
+inline Interval project(const Rows& rows, int count, double x_cap, double d) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo = 0.0, hi = x_cap;
+  std::array<double, kMaxRows> pl, pu, q;  // only the first `lines` are read
+  std::size_t lines = 0;
+  for (int r = 0; r < count; ++r) {
+    const Row& row = rows[static_cast<std::size_t>(r)];
+    if (pure(row, d)) {
+      if (!narrow_by_pure_row(row, lo, hi)) return {kInf, -kInf};
+      continue;
+    }
+    // One division a row, independent of the next stage's set (the target row's
+    // bounds), so that it stays off the chain from one stage to the next.
+    const double inv = reciprocal(row.a);
+    q[lines] = -row.b * inv;
+    pl[lines] = (row.a > 0.0 ? row.lo : row.hi) * inv;
+    pu[lines] = (row.a > 0.0 ? row.hi : row.lo) * inv;
+    ++lines;
+  }
+  return pairwise_interval(q.data(), pl.data(), pu.data(), lines, lo, hi);
 }
 
 // The largest u that the first `count` rows admit at x, the pure rows (which do

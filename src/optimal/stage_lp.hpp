@@ -128,19 +128,11 @@ constexpr int kMaxEndSteps = 16;
   bool feasible = true;
   for (int r = 0; r < count; ++r) {
     const Row& row = rows[static_cast<std::size_t>(r)];
-    if (pure(row, d)) {  // lo <= b x <= hi
+    if (pure(row, d)) {
       q[r] = 0.0;
       pl[r] = -kInf;
       pu[r] = kInf;
-      if (row.b > 0.0) {
-        hi = std::min(hi, row.hi / row.b);
-        lo = std::max(lo, row.lo / row.b);
-      } else if (row.b < 0.0) {
-        hi = std::min(hi, row.lo / row.b);
-        lo = std::max(lo, row.hi / row.b);
-      } else if (row.lo > 0.0 || row.hi < 0.0) {
-        feasible = false;
-      }
+      feasible = narrow_by_pure_row(row, lo, hi) && feasible;
       continue;
     }
     const double inv = reciprocal(row.a);
@@ -158,39 +150,7 @@ constexpr int kMaxEndSteps = 16;
   ++lines;
   if (const auto found = search_ends(lq.data(), lpl.data(), lpu.data(), lines, lo, hi))
     return *found;
-  // As project(): the tightest bounds as fractions, divided once at the end.
-  double hi_num = hi, hi_den = 1.0, lo_num = lo, lo_den = 1.0;
-  for (std::size_t r = 0; r < lines; ++r) {
-    for (std::size_t k = r + 1; k < lines; ++k) {
-      const double slope = lq[r] - lq[k];
-      const double gap_rk = lpu[k] - lpl[r], gap_kr = lpu[r] - lpl[k];
-      if (slope > 0.0) {
-        if (gap_rk * hi_den < hi_num * slope) {
-          hi_num = gap_rk;
-          hi_den = slope;
-        }
-        if (-gap_kr * lo_den > lo_num * slope) {
-          lo_num = -gap_kr;
-          lo_den = slope;
-        }
-      } else if (slope < 0.0) {
-        if (gap_kr * hi_den < hi_num * -slope) {
-          hi_num = gap_kr;
-          hi_den = -slope;
-        }
-        if (-gap_rk * lo_den > lo_num * -slope) {
-          lo_num = -gap_rk;
-          lo_den = -slope;
-        }
-      } else if (gap_rk < 0.0 || gap_kr < 0.0) {
-        return {kInf, -kInf};
-      }
-    }
-  }
-  hi = hi_num / hi_den;
-  lo = lo_num / lo_den;
-  if (lo > hi && lo - hi <= kSetSlack * std::max(1.0, std::abs(hi))) lo = hi;
-  return {lo, hi};
+  return pairwise_interval(lq.data(), lpl.data(), lpu.data(), lines, lo, hi);
 }
 
 // max_u() of the same rows and target row at x, from the lines project_stage() kept.
