@@ -294,29 +294,13 @@ std::vector<PieceExtrema> CubicSpline::derivative_extrema(int order) const {
 
 double CubicSpline::max_abs_derivative(int order) const {
   check_extrema_order(order);
-  // The extrema of piece_derivative_extrema, without its division per piece:
-  // phi' has its vertex inside a piece exactly where phi'' changes sign there.
-  double peak = 0.0;
-  for (std::size_t i = 0; i < c_.size(); ++i) {
-    const auto& c = c_[i];
-    const double h = x_[i + 1] - x_[i];
-    const double dd0 = 2.0 * c[1], dd1 = 6.0 * c[0] * h + 2.0 * c[1];  // phi'' at the ends
-    if (order == 2) {
-      peak = std::max({peak, std::abs(dd0), std::abs(dd1)});
-      continue;
-    }
-    const double d1 = (3.0 * c[0] * h + 2.0 * c[1]) * h + c[2];
-    peak = std::max({peak, std::abs(c[2]), std::abs(d1)});
-    if (dd0 * dd1 < 0.0) {
-      const double u = -c[1] / (3.0 * c[0]);
-      peak = std::max(peak, std::abs((3.0 * c[0] * u + 2.0 * c[1]) * u + c[2]));
-    }
-  }
-  return peak;
+  return max_abs_derivatives()[static_cast<std::size_t>(order - 1)];
 }
 
 std::array<double, 2> CubicSpline::max_abs_derivatives() const {
-  // The loop of max_abs_derivative(1), which has phi'' at the piece ends anyway.
+  // The extrema of piece_derivative_extrema, without its division per piece:
+  // phi' has its vertex inside a piece exactly where phi'' changes sign there,
+  // and phi'' is linear on a piece (its extrema at the ends).
   double peak1 = 0.0, peak2 = 0.0;
   for (std::size_t i = 0; i < c_.size(); ++i) {
     const auto& c = c_[i];
