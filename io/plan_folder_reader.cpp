@@ -167,8 +167,8 @@ PlanFolder read_plan_folder(const fs::path& dir) {
     // once the plan's own results beside them (the rests and the delay around
     // moving obstacles) are set aside.
     json cell = summary.at("/cell");
-    cell.erase("waits");
-    cell.erase("delay_s");
+    cell.erase(pf::kCellWaits);
+    cell.erase(pf::kCellDelay);
     const detail::Reader r(summary.file + " /cell");
     p.cell = detail::read_cell(r, YAML::Load(cell.dump()));
   }

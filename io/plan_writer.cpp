@@ -181,8 +181,8 @@ std::string summary_json(const Result& r, const MethodReport& report,
     json waits = json::array();
     for (const CellWait& w : r.cell_waits)
       waits.push_back({{"t_start", w.t_start}, {"t_end", w.t_end}, {"s", w.s}});
-    s["cell"]["waits"] = std::move(waits);
-    s["cell"]["delay_s"] = r.cell_delay;
+    s["cell"][pf::kCellWaits] = std::move(waits);
+    s["cell"][pf::kCellDelay] = r.cell_delay;
   }
   s["output"] = {{"rate", rate}, {"samples", samples.size()}};
   add_ros(s, ros ? *ros : select_points(r, {}), joints);

@@ -108,8 +108,8 @@ PlannedMotion read_planned_motion(const fs::path& dir) {
   m.duration = number(summary, "/final/tf", summary_file);
   if (auto cell = summary.value("cell", json()); cell.is_object()) {
     // The plan's rests and delay around moving obstacles sit beside the cell's keys.
-    cell.erase("waits");
-    cell.erase("delay_s");
+    cell.erase(pf::kCellWaits);
+    cell.erase(pf::kCellDelay);
     m.cell = cell.dump();
   }
   // The joint conventions the waypoints are written in (identity for older folders).

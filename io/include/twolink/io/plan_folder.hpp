@@ -29,6 +29,12 @@ inline constexpr File kProgramTrajectory{
 // With a cell that has obstacles, one more column, last: the least distance [m]
 // between the arm's bodies and the obstacles at each sample.
 inline constexpr std::string_view kClearanceColumn = "clearance";
+// summary.json's "cell" holds the `cell:` keys as planned and, beside them, what
+// the plan found around moving obstacles under these two keys (the rests
+// [{t_start, t_end, s}] and the delay [s]): a reader takes them out before it
+// reads the cell.
+inline constexpr std::string_view kCellWaits = "waits";
+inline constexpr std::string_view kCellDelay = "delay_s";
 inline constexpr File kCellTrajectory{
     "trajectory.csv",
     "t,phi1,phi2,dphi1,dphi2,ddphi1,ddphi2,dddphi1,dddphi2,y,z,speed,profile_speed,tau1,tau2,"
